@@ -1,0 +1,1 @@
+//! Numerics shared by the railcosim units.

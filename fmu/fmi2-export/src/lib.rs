@@ -1,0 +1,9 @@
+//! Generic FMI 2.0 co-simulation export layer: a type implementing [`Unit`] becomes an FMU.
+
+pub mod unit;
+pub mod variables;
+
+pub use unit::{Environment, Log, NoLog, Severity, Unit, UnitError, UnitResult, ValueReference};
+pub use variables::{
+    Causality, DefaultExperiment, Initial, ModelInfo, UnitDefinition, Value, VarType, Variability, Variable,
+};
