@@ -1,1 +1,5 @@
 //! Numerics shared by the railcosim units.
+
+pub mod dopri;
+pub mod noise;
+pub mod sdof;
