@@ -1,1 +1,4 @@
 //! railcosim: wind–train–bridge co-simulation with FMI 2.0 units and a master.
+
+pub mod fmi2;
+pub mod package;
