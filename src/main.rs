@@ -1,1 +1,123 @@
-fn main() {}
+//! The `railcosim` command line: packaging units now, running co-simulations later.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+use railcosim::package::{package_units, PackageOptions};
+
+/// Wind–train–bridge co-simulation with FMI 2.0 co-simulation units.
+#[derive(Debug, Parser)]
+#[command(name = "railcosim", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Build the workspace's units and write one FMI 2.0 co-simulation archive (.fmu) per unit.
+    ///
+    /// A unit is every modelDescription/<id>.xml in the workspace root. For each, the description is
+    /// validated, `cargo build --release -p <id>` is run, and <out>/<id>.fmu is written with the
+    /// description, binaries/linux64/<id>.so, fmu/<id>/resources/ and documentation/index.html
+    /// (generated, with the equations from fmu/<id>/doc/model.html).
+    Package {
+        /// Folder for the .fmu files [default: <target dir>/fmu].
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+        /// Package only this unit (repeatable) [default: every unit].
+        #[arg(long = "unit", value_name = "NAME")]
+        units: Vec<String>,
+        /// Workspace root [default: the workspace railcosim was built in].
+        #[arg(long, value_name = "DIR")]
+        root: Option<PathBuf>,
+        /// Do not run cargo build; use the libraries already in <target dir>/release (or --library-dir).
+        #[arg(long)]
+        no_build: bool,
+        /// Folder holding lib<id>.so [default: <target dir>/release].
+        #[arg(long, value_name = "DIR")]
+        library_dir: Option<PathBuf>,
+    },
+}
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            let code = if e.use_stderr() {
+                ExitCode::FAILURE
+            } else {
+                ExitCode::SUCCESS
+            };
+            // Printing help or an argument error; if even that fails there is nothing left to report.
+            let _ = e.print();
+            return code;
+        }
+    };
+    match run(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(message) => {
+            eprintln!("error: {message}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn run(cli: Cli) -> Result<(), String> {
+    match cli.command {
+        Command::Package {
+            out,
+            units,
+            root,
+            no_build,
+            library_dir,
+        } => {
+            let mut options = match root {
+                Some(root) => PackageOptions::new(root),
+                None => PackageOptions::default(),
+            };
+            if let Some(out) = out {
+                options.out = out;
+            }
+            options.units = units;
+            options.build = !no_build;
+            options.library_dir = library_dir;
+            let written = package_units(&options).map_err(|e| error_chain(&e))?;
+            for path in written {
+                let size = std::fs::metadata(&path).map(|m| m.len()).unwrap_or(0);
+                println!("{} ({})", path.display(), human_size(size));
+            }
+            Ok(())
+        }
+    }
+}
+
+/// The error and its causes on one line.
+fn error_chain(error: &dyn std::error::Error) -> String {
+    let mut message = error.to_string();
+    let mut source = error.source();
+    while let Some(cause) = source {
+        let text = cause.to_string();
+        if !message.contains(&text) {
+            message.push_str(": ");
+            message.push_str(&text);
+        }
+        source = cause.source();
+    }
+    message
+}
+
+fn human_size(bytes: u64) -> String {
+    // Sizes are shown to one decimal; the precision loss of u64 → f64 is irrelevant here.
+    #[allow(clippy::cast_precision_loss)]
+    let b = bytes as f64;
+    if bytes >= 1 << 20 {
+        format!("{:.1} MiB, {bytes} bytes", b / f64::from(1u32 << 20))
+    } else if bytes >= 1 << 10 {
+        format!("{:.1} KiB, {bytes} bytes", b / 1024.0)
+    } else {
+        format!("{bytes} bytes")
+    }
+}
