@@ -11,7 +11,7 @@ use std::ffi::OsString;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use crate::fmi2::{DescriptionError, ModelDescription};
+use crate::fmi2::{DescriptionError, ModelDescription, Rule};
 
 pub use html::escape as escape_html;
 
@@ -261,8 +261,17 @@ fn discover(root: &Path, wanted: &[String]) -> Result<Vec<String>, PackageError>
 fn prepare(root: &Path, id: &str) -> Result<Unit, PackageError> {
     let description_file = root.join("modelDescription").join(format!("{id}.xml"));
     let description_xml = std::fs::read(&description_file).map_err(io_error("read", &description_file))?;
-    let text = String::from_utf8_lossy(&description_xml);
-    let description = ModelDescription::from_str(&text, &description_file.display().to_string())?;
+    let origin = description_file.display().to_string();
+    let Ok(text) = std::str::from_utf8(&description_xml) else {
+        return Err(DescriptionError::Invalid {
+            file: origin,
+            line: None,
+            rule: Rule::Xml,
+            message: "the file is not UTF-8 encoded".to_string(),
+        }
+        .into());
+    };
+    let description = ModelDescription::from_str(text, &origin)?;
     if description.co_simulation.model_identifier != id {
         return Err(PackageError::IdentifierMismatch {
             file: description_file,

@@ -5,6 +5,7 @@
 mod description;
 mod error;
 mod locate;
+mod read;
 mod validate;
 
 pub use description::{

@@ -108,6 +108,11 @@ fn reads_from_a_file_and_names_it_in_errors() {
 }
 
 #[test]
+fn accepts_a_byte_order_mark() {
+    parse(&format!("\u{feff}{}", doc(X, X_OUT))).unwrap();
+}
+
+#[test]
 fn rejects_malformed_xml_with_a_line() {
     let xml = doc(X, X_OUT).replace("</ModelVariables>", "</ModelVariablez>");
     let err = rejects(&xml, Rule::Xml);
