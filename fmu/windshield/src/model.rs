@@ -1,0 +1,623 @@
+//! The windshield model: two lateral parts, each N decoupled modal oscillators (seed 000, eq. 19)
+//! ÿ_i + 2ζ_iω_i ẏ_i + ω_i² y_i = (1/M_i) Σ_k φ_i(k) F_k + (Γ_i/M_i)(2ζ_iω_i u̇_b + ω_i² u_b),
+//! with the physical response w(k, t) = Σ_i φ_i(k) y_i(t) (eq. 23).
+//!
+//! The base term is the absolute-coordinate form of −Γ_i·ü_b (y_abs = y_rel + Γ_i u_b/M_i), which
+//! needs only the displacement and velocity inputs of the car ends.
+
+use std::path::PathBuf;
+
+use dynamics::dopri::{Dopri5, Ode, Tolerances};
+use dynamics::sdof::{ExactStep, Oscillator};
+use fmi2_export::{Environment, Log, UnitError, UnitResult};
+use serde::{Deserialize, Serialize};
+
+use crate::load::{Projection, SampledLoad, SyntheticLoad, SyntheticSpec, SYNTHETIC_BAND};
+use crate::mapping::Surface;
+use crate::modal::ModalData;
+use crate::pressure::{PressureRecord, Side};
+use crate::variables::{DEFAULT_MP_POINTS, MAX_MODES, MAX_POINTS, MEASURING_POINTS};
+
+/// The parameters, as set through the variable table.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Parameters {
+    /// Folder with modes.csv and shapes.csv; empty = bundled default.
+    pub modal_data: String,
+    /// Modes superposed.
+    pub n_modes: i32,
+    /// '+'-separated load sources.
+    pub load_source: String,
+    /// CFD pressure CSV.
+    pub pressure_file: String,
+    /// Gangway index from the head car.
+    pub position: i32,
+    /// Seed of the synthetic load.
+    pub seed: i32,
+    /// `rk45` or `exact`.
+    pub integrator: String,
+    /// rk45 relative tolerance.
+    pub rtol: f64,
+    /// rk45 absolute tolerance.
+    pub atol: f64,
+    /// Air density, kg/m³.
+    pub rho_air: f64,
+    /// Width b of a lateral part, m.
+    pub surface_width: f64,
+    /// Height H of a lateral part, m.
+    pub surface_height: f64,
+    /// Rubber mass per area, kg/m².
+    pub surface_density: f64,
+    /// Synthetic load sample interval, s.
+    pub load_dt: f64,
+    /// Repeat the pressure file.
+    pub pressure_repeat: bool,
+    /// Factor on the synthetic fluctuation.
+    pub synthetic_scale: f64,
+    /// Bellows lateral stiffness, N/m.
+    pub stiffness_y: f64,
+    /// Bellows vertical stiffness, N/m.
+    pub stiffness_z: f64,
+    /// Bellows lateral damping, N·s/m.
+    pub damping_y: f64,
+    /// Bellows vertical damping, N·s/m.
+    pub damping_z: f64,
+    /// Test point of each measuring point.
+    pub mp_point: [i32; MEASURING_POINTS],
+}
+
+/// The inputs, held over a communication step.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Inputs {
+    /// Train speed, m/s.
+    pub speed: f64,
+    /// Relative car-end displacement, lateral and vertical, m.
+    pub dy: f64,
+    /// Vertical relative displacement, m.
+    pub dz: f64,
+    /// Rate of dy, m/s.
+    pub vy: f64,
+    /// Rate of dz, m/s.
+    pub vz: f64,
+    /// Extra outer-minus-inner pressure per area unit, per side, Pa.
+    pub p: [[f64; MAX_POINTS]; 2],
+}
+
+/// The outputs.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Outputs {
+    /// Normal displacement per side and test point, m.
+    pub w: [[f64; MAX_POINTS]; 2],
+    /// Normal velocity per side and test point, m/s.
+    pub v: [[f64; MAX_POINTS]; 2],
+    /// Measuring-point displacements, m.
+    pub mp_w: [f64; MEASURING_POINTS],
+    /// Measuring-point velocities, m/s.
+    pub mp_v: [f64; MEASURING_POINTS],
+    /// Modal coordinates per side, m.
+    pub q: [[f64; MAX_MODES]; 2],
+    /// Force on car j+1's front end, N.
+    pub fy: f64,
+    /// Vertical force on car j+1's front end, N.
+    pub fz: f64,
+    /// Integrator steps so far.
+    pub steps: i32,
+}
+
+/// Which integrator advances the modal equations.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+enum Integrator {
+    /// Dormand–Prince on the whole state; `held` are the forcing constants it was run with.
+    Rk45 { dopri: Box<Dopri5>, held: Vec<f64> },
+    /// Exact discrete solution; a few cached transition matrices per step length.
+    Exact { cache: Vec<(f64, Vec<ExactStep>)> },
+}
+
+/// Largest rk45 step, s (bounds how far ahead the synthetic load is generated).
+const RK45_H_MAX: f64 = 0.02;
+
+/// The initialised model.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Model {
+    data: ModalData,
+    osc: Vec<Oscillator>,
+    /// Γ_i = Σ_k φ_i(k)·m_k·s_k/b, kg.
+    gamma: Vec<f64>,
+    proj: Projection,
+    synthetic: Option<SyntheticLoad>,
+    file: Option<SampledLoad>,
+    integrator: Integrator,
+    /// State per side: y_1…y_n, ẏ_1…ẏ_n.
+    x: Vec<f64>,
+    t: f64,
+    steps: u64,
+}
+
+/// Everything the right-hand side needs at one instant.
+struct Forcing<'a> {
+    osc: &'a [Oscillator],
+    held: &'a [f64],
+    q_dyn: f64,
+    synthetic: Option<&'a SyntheticLoad>,
+    file: Option<&'a SampledLoad>,
+}
+
+impl Forcing<'_> {
+    /// All load channels at t: per side n modal loads per unit mass and the reaction channel.
+    fn loads(&self, t: f64, out: &mut [f64]) {
+        out.copy_from_slice(self.held);
+        if let Some(s) = self.synthetic {
+            s.add_to(t, self.q_dyn, out);
+        }
+        if let Some(f) = self.file {
+            f.add_to(t, out);
+        }
+    }
+}
+
+impl Ode for Forcing<'_> {
+    fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) {
+        let n = self.osc.len();
+        let mut a = [0.0; 2 * (MAX_MODES + 1)];
+        let a = &mut a[..2 * (n + 1)];
+        self.loads(t, a);
+        for side in 0..2 {
+            let x = &y[2 * n * side..2 * n * (side + 1)];
+            let d = &mut dy[2 * n * side..2 * n * (side + 1)];
+            for (i, o) in self.osc.iter().enumerate() {
+                d[i] = x[n + i];
+                // Eq. 19: ÿ = f/M − 2ζω ẏ − ω² y.
+                d[n + i] = a[side * (n + 1) + i] - 2.0 * o.zeta * o.omega * x[n + i] - o.omega * o.omega * x[i];
+            }
+        }
+    }
+}
+
+fn fail(message: String) -> UnitError {
+    UnitError::new(message)
+}
+
+impl Parameters {
+    /// The parameter defaults of the variable table (the glue applies the same start values).
+    pub fn table_defaults() -> Self {
+        Self {
+            modal_data: String::new(),
+            n_modes: 6,
+            load_source: "synthetic".into(),
+            pressure_file: String::new(),
+            position: 1,
+            seed: 1,
+            integrator: "rk45".into(),
+            rtol: 1e-6,
+            atol: 1e-9,
+            rho_air: 1.225,
+            surface_width: 0.24,
+            surface_height: 3.5,
+            surface_density: 21.6,
+            load_dt: 5e-5,
+            pressure_repeat: false,
+            synthetic_scale: 1.0,
+            stiffness_y: 5e4,
+            stiffness_z: 5e4,
+            damping_y: 500.0,
+            damping_z: 500.0,
+            mp_point: DEFAULT_MP_POINTS,
+        }
+    }
+
+    fn positive(&self) -> [(&'static str, f64); 7] {
+        [
+            ("rtol", self.rtol),
+            ("atol", self.atol),
+            ("rho_air", self.rho_air),
+            ("surface_width", self.surface_width),
+            ("surface_height", self.surface_height),
+            ("surface_density", self.surface_density),
+            ("load_dt", self.load_dt),
+        ]
+    }
+}
+
+fn resolve(path: &str, env: &Environment) -> PathBuf {
+    let p = PathBuf::from(path);
+    match (&env.resource_dir, p.is_relative()) {
+        (Some(dir), true) if !p.exists() => dir.join(p),
+        _ => p,
+    }
+}
+
+/// Modal data: the given folder, or the bundled default (from the FMU's resources, else built in).
+fn load_modal_data(p: &Parameters, env: &Environment, log: &dyn Log) -> UnitResult<ModalData> {
+    if !p.modal_data.is_empty() {
+        return ModalData::from_folder(&resolve(&p.modal_data, env)).map_err(fail);
+    }
+    match &env.resource_dir {
+        Some(dir) => ModalData::from_folder(&dir.join("modal")).map_err(fail),
+        None => {
+            log.info("no resource location given: using the built-in copy of the default modal data");
+            ModalData::parse(
+                include_str!("../resources/modal/modes.csv"),
+                "built-in modes.csv",
+                include_str!("../resources/modal/shapes.csv"),
+                "built-in shapes.csv",
+            )
+            .map_err(fail)
+        }
+    }
+}
+
+impl Model {
+    /// Validate the parameters, read the data and build the model at `env.start_time`.
+    pub fn new(p: &Parameters, env: &Environment, log: &dyn Log) -> UnitResult<Self> {
+        for (name, v) in p.positive() {
+            if !(v > 0.0 && v.is_finite()) {
+                return Err(fail(format!("parameter {name} must be > 0, got {v}")));
+            }
+        }
+        for (name, v) in [
+            ("synthetic_scale", p.synthetic_scale),
+            ("stiffness_y", p.stiffness_y),
+            ("stiffness_z", p.stiffness_z),
+            ("damping_y", p.damping_y),
+            ("damping_z", p.damping_z),
+        ] {
+            if !(v >= 0.0 && v.is_finite()) {
+                return Err(fail(format!("parameter {name} must be ≥ 0, got {v}")));
+            }
+        }
+        if p.rtol > 0.1 {
+            return Err(fail(format!("parameter rtol = {} is too loose (at most 0.1)", p.rtol)));
+        }
+        if p.position < 1 {
+            return Err(fail(format!("parameter position must be ≥ 1 (gangway index), got {}", p.position)));
+        }
+        let (mut synthetic, mut from_file) = (false, false);
+        for token in p.load_source.split(['+', ',']).map(str::trim) {
+            match token {
+                "synthetic" => synthetic = true,
+                "file" => from_file = true,
+                "inputs" => {}
+                other => {
+                    return Err(fail(format!(
+                        "parameter load_source: unknown source '{other}' in '{}' (use synthetic, file, inputs, joined by '+')",
+                        p.load_source
+                    )))
+                }
+            }
+        }
+        let surface = Surface {
+            width: p.surface_width,
+            height: p.surface_height,
+        };
+        let mut data = load_modal_data(p, env, log)?;
+        let available = data.modes.len();
+        if p.n_modes < 1 || p.n_modes as usize > available.min(MAX_MODES) {
+            return Err(fail(format!(
+                "parameter n_modes = {} but the modal data has {available} modes (allowed 1 … {})",
+                p.n_modes,
+                available.min(MAX_MODES)
+            )));
+        }
+        if data.points.len() > MAX_POINTS {
+            return Err(fail(format!(
+                "the modal data has {} test points; the interface exposes at most {MAX_POINTS}",
+                data.points.len()
+            )));
+        }
+        for (k, pt) in data.points.iter().enumerate() {
+            if !surface.contains(pt.s, pt.h) {
+                return Err(fail(format!(
+                    "test point {} at s = {} m, h = {} m lies outside the surface 0…{} m × 0…{} m",
+                    k + 1,
+                    pt.s,
+                    pt.h,
+                    surface.width,
+                    surface.height
+                )));
+            }
+        }
+        for (j, &k) in p.mp_point.iter().enumerate() {
+            if k < 1 || k as usize > data.points.len() {
+                return Err(fail(format!(
+                    "parameter mp[{}].point = {k} but the modal data has test points 1 … {}",
+                    j + 1,
+                    data.points.len()
+                )));
+            }
+        }
+        let n = p.n_modes as usize;
+        data.modes.truncate(n);
+        for pt in &mut data.points {
+            pt.phi.truncate(n);
+        }
+        for (i, m) in data.modes.iter().enumerate() {
+            if m.damping_ratio >= 1.0 {
+                log.warning(&format!("mode {} has damping ratio {} ≥ 1 (overdamped)", i + 1, m.damping_ratio));
+            }
+        }
+        if data.points.len() < MAX_POINTS {
+            log.info(&format!(
+                "modal data has {} test points: outputs and inputs for points {} … {MAX_POINTS} are unused",
+                data.points.len(),
+                data.points.len() + 1
+            ));
+        }
+        let osc: Vec<Oscillator> = data
+            .modes
+            .iter()
+            .map(|m| Oscillator {
+                omega: m.omega(),
+                zeta: m.damping_ratio,
+            })
+            .collect();
+        let gamma = (0..n)
+            .map(|i| {
+                data.points
+                    .iter()
+                    .map(|pt| pt.phi[i] * p.surface_density * pt.area * pt.s / p.surface_width)
+                    .sum()
+            })
+            .collect();
+        let proj = Projection::new(&data, n, p.surface_width);
+        let synthetic = if synthetic {
+            if SYNTHETIC_BAND.1 >= 0.5 / p.load_dt {
+                return Err(fail(format!(
+                    "parameter load_dt = {} s is too coarse for the synthetic load's {} Hz band (need < {} s)",
+                    p.load_dt,
+                    SYNTHETIC_BAND.1,
+                    0.5 / SYNTHETIC_BAND.1
+                )));
+            }
+            log.info("load source 'synthetic': an ASSUMED band-limited pressure model, not CFD data");
+            let spec = SyntheticSpec {
+                dt: p.load_dt,
+                seed: p.seed as u32 as u64,
+                position: p.position as u32,
+                scale: p.synthetic_scale,
+                t0: env.start_time,
+            };
+            Some(SyntheticLoad::new(spec, &data, &proj, surface).map_err(fail)?)
+        } else {
+            None
+        };
+        let file = if from_file {
+            if p.pressure_file.is_empty() {
+                return Err(fail("load_source contains 'file' but parameter pressure_file is empty".into()));
+            }
+            let path = resolve(&p.pressure_file, env);
+            let record = PressureRecord::from_file(&path).map_err(fail)?;
+            let name = path.display().to_string();
+            let load = SampledLoad::from_record(&record, &data, &proj, surface, p.pressure_repeat, &name).map_err(fail)?;
+            if load.span().0 > env.start_time {
+                return Err(fail(format!(
+                    "{name}: the record starts at {} s, after the start time {} s",
+                    load.span().0,
+                    env.start_time
+                )));
+            }
+            for side in Side::BOTH {
+                if !record.side.contains(&side) {
+                    log.warning(&format!("{name}: no points on the {} part: it gets no file load", side.name()));
+                }
+            }
+            Some(load)
+        } else {
+            None
+        };
+        let integrator = match p.integrator.as_str() {
+            "rk45" => Integrator::Rk45 {
+                dopri: Box::new(Dopri5::new(
+                    env.start_time,
+                    vec![0.0; 4 * n],
+                    Tolerances {
+                        rtol: p.rtol,
+                        atol: p.atol,
+                        h_max: RK45_H_MAX,
+                    },
+                )),
+                held: Vec::new(),
+            },
+            "exact" => Integrator::Exact { cache: Vec::new() },
+            other => {
+                return Err(fail(format!("parameter integrator must be 'rk45' or 'exact', got '{other}'")));
+            }
+        };
+        Ok(Self {
+            data,
+            osc,
+            gamma,
+            proj,
+            synthetic,
+            file,
+            integrator,
+            x: vec![0.0; 4 * n],
+            t: env.start_time,
+            steps: 0,
+        })
+    }
+
+    /// Modes in use.
+    pub fn n_modes(&self) -> usize {
+        self.osc.len()
+    }
+
+    /// Current time, s.
+    pub fn time(&self) -> f64 {
+        self.t
+    }
+
+    /// The forcing constants held over a step: input pressures and base motion, per channel.
+    fn held(&self, u: &Inputs) -> UnitResult<Vec<f64>> {
+        let n = self.n_modes();
+        let nc = n + 1;
+        let mut held = vec![0.0; 2 * nc];
+        let npts = self.data.points.len();
+        for (si, side) in Side::BOTH.iter().enumerate() {
+            if let Some(k) = u.p[si][npts..].iter().position(|&v| v != 0.0) {
+                return Err(fail(format!(
+                    "input {}.p[{}] = {} Pa, but the modal data has only {npts} test points",
+                    side.name(),
+                    npts + k + 1,
+                    u.p[si][npts + k]
+                )));
+            }
+            // F_k = −S_k·p_k (outer-minus-inner pressure pushes inwards).
+            let f: Vec<f64> = self.data.points.iter().zip(&u.p[si]).map(|(pt, pk)| -pt.area * pk).collect();
+            let out = &mut held[si * nc..(si + 1) * nc];
+            self.proj.apply(&f, out);
+            // Base motion normal to this part: u_b = n_y·dy.
+            let (ub, vb) = (side.normal_y() * u.dy, side.normal_y() * u.vy);
+            for (i, o) in self.osc.iter().enumerate() {
+                let g = self.gamma[i] / self.data.modes[i].modal_mass_kg;
+                out[i] += g * (2.0 * o.zeta * o.omega * vb + o.omega * o.omega * ub);
+            }
+        }
+        Ok(held)
+    }
+
+    fn dynamic_pressure(u: &Inputs, p: &Parameters) -> f64 {
+        0.5 * p.rho_air * u.speed * u.speed
+    }
+
+    /// Advance from the current time to t_end with inputs held.
+    pub fn step(&mut self, t_end: f64, u: &Inputs, p: &Parameters) -> UnitResult<()> {
+        if let Some(f) = &self.file {
+            let (_, last) = f.span();
+            if !f.repeats() && t_end > last + 1e-9 * last.abs().max(1.0) {
+                return Err(fail(format!(
+                    "the pressure file ends at {last} s; a step to {t_end} s needs more (set pressure_repeat = true to repeat it)"
+                )));
+            }
+        }
+        let held = self.held(u)?;
+        let q_dyn = Self::dynamic_pressure(u, p);
+        if let Some(s) = &mut self.synthetic {
+            s.trim(self.t);
+            s.ensure(t_end + RK45_H_MAX + 2.0 * p.load_dt);
+        }
+        let forcing = Forcing {
+            osc: &self.osc,
+            held: &held,
+            q_dyn,
+            synthetic: self.synthetic.as_ref(),
+            file: self.file.as_ref(),
+        };
+        match &mut self.integrator {
+            Integrator::Rk45 { dopri, held: used } => {
+                let continues = *used == held && dopri.covers(self.t) && dopri.stats().accepted > 0;
+                if !continues {
+                    dopri.restart(self.t, &self.x);
+                    used.clone_from(&held);
+                }
+                if dopri.t() < t_end {
+                    dopri.advance_past(&forcing, t_end).map_err(|e| fail(e.to_string()))?;
+                }
+                dopri.interpolate(t_end, &mut self.x);
+                self.steps = dopri.stats().accepted;
+            }
+            Integrator::Exact { cache } => {
+                let n = self.osc.len();
+                let nc = n + 1;
+                let mut f0 = vec![0.0; 2 * nc];
+                let mut f1 = vec![0.0; 2 * nc];
+                let mut tau = self.t;
+                forcing.loads(tau, &mut f0);
+                while tau < t_end {
+                    let mut next = t_end;
+                    if let Some(s) = forcing.synthetic {
+                        next = next.min(s.next_breakpoint(tau));
+                    }
+                    if let Some(f) = forcing.file {
+                        next = next.min(f.next_breakpoint(tau));
+                    }
+                    if t_end - next < 1e-12 * t_end.abs().max(1.0) {
+                        next = t_end;
+                    }
+                    let h = next - tau;
+                    forcing.loads(next, &mut f1);
+                    let steps = exact_steps(cache, &self.osc, h);
+                    for side in 0..2 {
+                        let x = &mut self.x[2 * n * side..2 * n * (side + 1)];
+                        let (ys, vs) = x.split_at_mut(n);
+                        for (i, st) in steps.iter().enumerate() {
+                            st.step(&mut ys[i], &mut vs[i], f0[side * nc + i], f1[side * nc + i]);
+                        }
+                    }
+                    std::mem::swap(&mut f0, &mut f1);
+                    tau = next;
+                    self.steps += 1;
+                }
+            }
+        }
+        if !self.x.iter().all(|v| v.is_finite()) {
+            return Err(fail(format!("the modal state became non-finite at t = {t_end} s")));
+        }
+        self.t = t_end;
+        Ok(())
+    }
+
+    /// Compute the outputs at the current time from the state and the inputs.
+    pub fn outputs(&self, u: &Inputs, p: &Parameters, out: &mut Outputs) -> UnitResult<()> {
+        let n = self.n_modes();
+        let nc = n + 1;
+        let held = self.held(u)?;
+        let forcing = Forcing {
+            osc: &self.osc,
+            held: &held,
+            q_dyn: Self::dynamic_pressure(u, p),
+            synthetic: self.synthetic.as_ref(),
+            file: self.file.as_ref(),
+        };
+        let mut loads = vec![0.0; 2 * nc];
+        forcing.loads(self.t, &mut loads);
+        let mut fy = 0.0;
+        for (si, side) in Side::BOTH.iter().enumerate() {
+            let x = &self.x[2 * n * si..2 * n * (si + 1)];
+            let (y, yd) = x.split_at(n);
+            out.q[si] = [0.0; MAX_MODES];
+            out.q[si][..n].copy_from_slice(y);
+            out.w[si] = [0.0; MAX_POINTS];
+            out.v[si] = [0.0; MAX_POINTS];
+            for (k, pt) in self.data.points.iter().enumerate() {
+                // Eq. 23: w(k, t) = Σ_i φ_i(k) y_i(t).
+                out.w[si][k] = pt.phi.iter().zip(y).map(|(a, b)| a * b).sum();
+                out.v[si][k] = pt.phi.iter().zip(yd).map(|(a, b)| a * b).sum();
+            }
+            // Reaction on car j+1's wall: lever share of (aerodynamic force − inertia), along y.
+            let inertia: f64 = self
+                .osc
+                .iter()
+                .enumerate()
+                .map(|(i, o)| {
+                    let ydd = loads[si * nc + i] - 2.0 * o.zeta * o.omega * yd[i] - o.omega * o.omega * y[i];
+                    self.gamma[i] * ydd
+                })
+                .sum();
+            fy += side.normal_y() * (loads[si * nc + n] - inertia);
+        }
+        out.fy = fy - p.stiffness_y * u.dy - p.damping_y * u.vy;
+        out.fz = -p.stiffness_z * u.dz - p.damping_z * u.vz;
+        for (j, &k) in p.mp_point.iter().enumerate() {
+            let si = j / 6;
+            out.mp_w[j] = out.w[si][(k - 1) as usize];
+            out.mp_v[j] = out.v[si][(k - 1) as usize];
+        }
+        out.steps = self.steps.min(i32::MAX as u64) as i32;
+        Ok(())
+    }
+}
+
+/// The transition matrices for step h, reusing a cached set when h matches to 1e-9 relative.
+fn exact_steps<'a>(cache: &'a mut Vec<(f64, Vec<ExactStep>)>, osc: &[Oscillator], h: f64) -> &'a [ExactStep] {
+    let pos = cache.iter().position(|(hc, _)| (hc - h).abs() <= 1e-9 * h);
+    let idx = match pos {
+        Some(i) => i,
+        None => {
+            if cache.len() >= 8 {
+                cache.remove(0);
+            }
+            cache.push((h, osc.iter().map(|&o| ExactStep::new(o, h)).collect()));
+            cache.len() - 1
+        }
+    };
+    &cache[idx].1
+}
