@@ -13,8 +13,6 @@ use std::process::Command;
 
 use crate::fmi2::{DescriptionError, ModelDescription, Rule};
 
-pub use html::escape as escape_html;
-
 /// What to package, from where, to where.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct PackageOptions {
