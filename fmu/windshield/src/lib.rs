@@ -222,3 +222,5 @@ impl Unit for Windshield {
         Ok(())
     }
 }
+
+fmi2_export::export_fmu!(Windshield);
