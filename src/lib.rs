@@ -1,4 +1,5 @@
 //! railcosim: wind–train–bridge co-simulation with FMI 2.0 units and a master.
 
 pub mod fmi2;
+pub mod logging;
 pub mod package;

@@ -1,12 +1,26 @@
-//! Importing FMI 2.0 co-simulation units: reading and validating `modelDescription.xml`.
-//!
-//! Later parts of the import (archive, binding, instance) live beside this module.
+//! Importing FMI 2.0 co-simulation units: the archive ([`archive`]), the validated
+//! `modelDescription.xml` ([`ModelDescription`]), the bound binary ([`Binding`]) and safe instances
+//! ([`Instance`]).
 
+pub mod archive;
+pub mod binding;
+mod callbacks;
 mod description;
 mod error;
+mod fmu;
+mod import_error;
+mod instance;
 mod locate;
 mod read;
 mod validate;
+mod value;
+
+pub use archive::{ArchiveLimits, UnpackedFmu};
+pub use binding::Binding;
+pub use fmu::{file_uri, Fmu, PLATFORM};
+pub use import_error::{Fmi2Error, ImportError, Status};
+pub use instance::{Instance, State, StateId};
+pub use value::Value;
 
 pub use description::{
     BaseType, BaseUnit, BooleanVariable, Causality, CoSimulation, DefaultExperiment, DependencyKind,

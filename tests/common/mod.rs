@@ -1,0 +1,144 @@
+//! Shared helpers of the master's integration tests: building the test units once per test binary.
+#![allow(dead_code, clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::OnceLock;
+
+/// The workspace's target folder.
+pub fn target_dir() -> PathBuf {
+    Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .parent()
+        .unwrap()
+        .to_path_buf()
+}
+
+/// A private scratch folder for one test.
+pub fn scratch(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join("master-tests")
+        .join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn cargo() -> Command {
+    Command::new(std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into()))
+}
+
+/// The oscillator fixture as an unpacked FMU folder and as a `.fmu` archive (built once).
+pub fn oscillator() -> &'static (PathBuf, PathBuf) {
+    static CELL: OnceLock<(PathBuf, PathBuf)> = OnceLock::new();
+    CELL.get_or_init(|| {
+        let status = cargo()
+            .args(["build", "--release", "-p", "oscillator", "--lib"])
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .status()
+            .unwrap();
+        assert!(status.success(), "cargo build -p oscillator failed");
+        let library = target_dir().join("release").join(format!(
+            "{}oscillator{}",
+            std::env::consts::DLL_PREFIX,
+            std::env::consts::DLL_SUFFIX
+        ));
+        let base = Path::new(env!("CARGO_TARGET_TMPDIR")).join("test-fmu");
+        let folder = base.join(format!("oscillator-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&folder);
+        let bin = folder.join("binaries").join(railcosim::fmi2::PLATFORM);
+        std::fs::create_dir_all(&bin).unwrap();
+        let xml = Path::new(env!("CARGO_MANIFEST_DIR")).join("fmu/testing/oscillator/modelDescription.xml");
+        std::fs::copy(&xml, folder.join("modelDescription.xml")).unwrap();
+        std::fs::copy(
+            &library,
+            bin.join(format!("oscillator{}", std::env::consts::DLL_SUFFIX)),
+        )
+        .unwrap();
+        let archive = base.join(format!("oscillator-{}.fmu", std::process::id()));
+        zip_folder(&folder, &archive);
+        (folder, archive)
+    })
+}
+
+/// The packaged windshield unit (`railcosim package --unit windshield`, once per test binary).
+pub fn windshield() -> &'static PathBuf {
+    static CELL: OnceLock<PathBuf> = OnceLock::new();
+    CELL.get_or_init(|| {
+        let options = railcosim::package::PackageOptions {
+            units: vec!["windshield".into()],
+            out: Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("fmu-{}", std::process::id())),
+            ..railcosim::package::PackageOptions::default()
+        };
+        let written = railcosim::package::package_units(&options).unwrap();
+        written.into_iter().next().unwrap()
+    })
+}
+
+/// Zips `folder` into `archive` (deflate, `/` separators).
+pub fn zip_folder(folder: &Path, archive: &Path) {
+    let file = std::fs::File::create(archive).unwrap();
+    let mut zip = zip::ZipWriter::new(file);
+    let options =
+        zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
+    let mut stack = vec![folder.to_path_buf()];
+    while let Some(dir) = stack.pop() {
+        let mut entries: Vec<_> = std::fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .collect();
+        entries.sort();
+        for path in entries {
+            if path.is_dir() {
+                stack.push(path);
+            } else {
+                let name = path
+                    .strip_prefix(folder)
+                    .unwrap()
+                    .to_string_lossy()
+                    .replace('\\', "/");
+                zip.start_file(name, options).unwrap();
+                zip.write_all(&std::fs::read(&path).unwrap()).unwrap();
+            }
+        }
+    }
+    zip.finish().unwrap();
+}
+
+/// The Python interpreter with FMPy and pythonfmu: `$RAILCOSIM_PYTHON` or the workspace's `.venv`.
+pub fn python() -> PathBuf {
+    if let Some(p) = std::env::var_os("RAILCOSIM_PYTHON") {
+        return PathBuf::from(p);
+    }
+    let venv = Path::new(env!("CARGO_MANIFEST_DIR")).join(".venv/bin/python");
+    assert!(
+        venv.exists(),
+        "no Python environment with FMPy: {} is missing. Create it with the README's test script (it \
+         installs fmpy, pythonfmu, numpy into .venv) or set RAILCOSIM_PYTHON",
+        venv.display()
+    );
+    venv
+}
+
+/// Runs `script` with the test Python, panicking with its output if it fails.
+pub fn run_python(script: &str, args: &[&str]) -> String {
+    let output = Command::new(python())
+        .arg("-c")
+        .arg(script)
+        .args(args)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(
+        !stderr.contains("No module named 'fmpy'") && !stderr.contains("No module named 'pythonfmu'"),
+        "FMPy/pythonfmu missing in {}: run the README's test script to create the Python environment\n{stderr}",
+        python().display()
+    );
+    assert!(output.status.success(), "python failed:\n{stderr}");
+    String::from_utf8_lossy(&output.stdout).into_owned()
+}
+
+/// The `railcosim` binary built for this test run.
+pub fn railcosim_bin() -> PathBuf {
+    PathBuf::from(env!("CARGO_BIN_EXE_railcosim"))
+}
