@@ -1,0 +1,2 @@
+//! Placeholder: the crossing benchmark follows in the next commit.
+fn main() {}

@@ -1,0 +1,253 @@
+//! The bridge unit: a multi-span simply supported box-girder bridge on piers (seed 001) as a 3-D
+//! beam finite-element model under moving wheelset loads and deck wind, an FMI 2.0 co-simulation unit.
+
+pub mod external;
+pub mod model;
+pub mod structure;
+pub mod variables;
+
+use fmi2_export::unit::no_variable;
+use fmi2_export::{Environment, Log, ModelInfo, Unit, UnitError, UnitResult, ValueReference};
+use serde::{Deserialize, Serialize};
+
+use model::{Inputs, Model, Outputs, Parameters};
+use variables::{vr, MAX_LOADS, MAX_SPANS};
+
+/// The unit: parameters, inputs, outputs and (after initialisation) the model.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Bridge {
+    /// Parameters as set.
+    pub params: Parameters,
+    /// Inputs as last set.
+    pub inputs: Inputs,
+    /// Outputs at the current time.
+    pub outputs: Outputs,
+    model: Option<Box<Model>>,
+}
+
+/// 0-based index if `vr` lies in `base + 1 … base + count`.
+fn indexed(vr: ValueReference, base: u32, count: usize) -> Option<usize> {
+    (vr > base && vr <= base + count as u32).then(|| (vr - base - 1) as usize)
+}
+
+impl Bridge {
+    /// A unit with the given parameters and default inputs (plain-Rust use).
+    pub fn with_params(params: Parameters) -> Self {
+        Self {
+            params,
+            ..Self::default()
+        }
+    }
+
+    /// The initialised model, if `initialize` succeeded.
+    pub fn model(&self) -> Option<&Model> {
+        self.model.as_deref()
+    }
+
+    /// Build the model from the parameters and the inputs as set (plain-Rust use).
+    pub fn init(&mut self, env: &Environment) -> UnitResult<()> {
+        let model = Model::new(&self.params, env, &self.inputs, env.start_time)?;
+        self.model = Some(Box::new(model));
+        self.refresh_outputs();
+        Ok(())
+    }
+
+    /// Advance to `t_end`.
+    pub fn advance(&mut self, t_end: f64) -> UnitResult<()> {
+        let Some(m) = self.model.as_mut() else {
+            return Err(UnitError::new("do_step before initialisation"));
+        };
+        m.step(t_end, &self.inputs, self.params.dt_max)?;
+        self.refresh_outputs();
+        Ok(())
+    }
+
+    fn refresh_outputs(&mut self) {
+        if let Some(m) = &self.model {
+            m.outputs(&self.inputs, &mut self.outputs);
+        }
+    }
+
+    fn input_field(&mut self, vr: ValueReference) -> Option<&mut f64> {
+        let i = &mut self.inputs;
+        if let Some(k) = indexed(vr, vr::LOAD_X, MAX_LOADS) {
+            Some(&mut i.x[k])
+        } else if let Some(k) = indexed(vr, vr::LOAD_FY, MAX_LOADS) {
+            Some(&mut i.fy[k])
+        } else if let Some(k) = indexed(vr, vr::LOAD_FZ, MAX_LOADS) {
+            Some(&mut i.fz[k])
+        } else if let Some(k) = indexed(vr, vr::LOAD_MX, MAX_LOADS) {
+            Some(&mut i.mx[k])
+        } else {
+            None
+        }
+    }
+}
+
+impl Unit for Bridge {
+    fn model_info() -> ModelInfo {
+        variables::model_info()
+    }
+
+    fn new(_env: &Environment, _log: &dyn Log) -> UnitResult<Self> {
+        Ok(Self::default())
+    }
+
+    fn initialize(&mut self, env: &Environment, log: &dyn Log) -> UnitResult<()> {
+        self.init(env)?;
+        if let Some(m) = &self.model {
+            log.info(&format!(
+                "bridge: {} DOF, {} solution",
+                m.n_dof(),
+                if self.params.n_modes > 0 {
+                    "modal"
+                } else {
+                    "full FE"
+                }
+            ));
+        }
+        Ok(())
+    }
+
+    fn do_step(&mut self, current_time: f64, step_size: f64, _log: &dyn Log) -> UnitResult<()> {
+        self.advance(current_time + step_size)
+    }
+
+    fn get_real(&self, vr: ValueReference) -> UnitResult<f64> {
+        if let Some(v) = self.params.real(vr) {
+            return Ok(v);
+        }
+        let i = &self.inputs;
+        for (base, arr) in [
+            (vr::LOAD_X, &i.x),
+            (vr::LOAD_FY, &i.fy),
+            (vr::LOAD_FZ, &i.fz),
+            (vr::LOAD_MX, &i.mx),
+        ] {
+            if let Some(k) = indexed(vr, base, MAX_LOADS) {
+                return Ok(arr[k]);
+            }
+        }
+        let o = &self.outputs;
+        for c in 0..8u32 {
+            if let Some(k) = indexed(vr, vr::LOAD_DY + 100 * c, MAX_LOADS) {
+                let v = match c {
+                    0..=2 => o.d.get(k).map(|d| d[c as usize]),
+                    3..=5 => o.v.get(k).map(|d| d[c as usize - 3]),
+                    _ => o.slope.get(k).map(|d| d[c as usize - 6]),
+                };
+                return Ok(v.unwrap_or(0.0));
+            }
+        }
+        for c in 0..4u32 {
+            if let Some(s) = indexed(vr, vr::MID + 100 * c, MAX_SPANS) {
+                return Ok(o.mid.get(s).map_or(0.0, |m| m[c as usize]));
+            }
+        }
+        Err(no_variable("Real", vr))
+    }
+
+    fn set_real(&mut self, vr: ValueReference, value: f64) -> UnitResult<()> {
+        if let Some(f) = self.params.real_mut(vr) {
+            *f = value;
+            return Ok(());
+        }
+        if !value.is_finite() {
+            return Err(UnitError::new(format!(
+                "input with value reference {vr}: {value} is not a finite number"
+            )));
+        }
+        let Some(f) = self.input_field(vr) else {
+            return Err(UnitError::new(format!(
+                "variable with value reference {vr} cannot be set"
+            )));
+        };
+        *f = value;
+        if indexed(vr, vr::LOAD_X, MAX_LOADS).is_some() {
+            self.refresh_outputs();
+        }
+        Ok(())
+    }
+
+    fn get_integer(&self, vr: ValueReference) -> UnitResult<i32> {
+        let p = &self.params;
+        Ok(match vr {
+            vr::N_SPANS => p.n_spans,
+            vr::ELEMENTS_PER_SPAN => p.elements_per_span,
+            vr::PIER_ELEMENTS => p.pier_elements,
+            vr::N_MODES => p.n_modes,
+            vr::WIND_SEED => p.wind_seed,
+            vr::WIND_FREQUENCIES => p.wind_frequencies,
+            vr::N_DOF => self
+                .model
+                .as_ref()
+                .map_or(0, |m| m.n_dof().min(i32::MAX as usize) as i32),
+            vr::STEPS => self
+                .model
+                .as_ref()
+                .map_or(0, |m| m.steps.min(i32::MAX as u64) as i32),
+            _ => return Err(no_variable("Integer", vr)),
+        })
+    }
+
+    fn set_integer(&mut self, vr: ValueReference, value: i32) -> UnitResult<()> {
+        let p = &mut self.params;
+        let f = match vr {
+            vr::N_SPANS => &mut p.n_spans,
+            vr::ELEMENTS_PER_SPAN => &mut p.elements_per_span,
+            vr::PIER_ELEMENTS => &mut p.pier_elements,
+            vr::N_MODES => &mut p.n_modes,
+            vr::WIND_SEED => &mut p.wind_seed,
+            vr::WIND_FREQUENCIES => &mut p.wind_frequencies,
+            _ => return Err(no_variable("Integer", vr)),
+        };
+        *f = value;
+        Ok(())
+    }
+
+    fn get_boolean(&self, vr: ValueReference) -> UnitResult<bool> {
+        let p = &self.params;
+        Ok(match vr {
+            vr::RIGID_SUPPORTS => p.rigid_supports,
+            vr::WIND_BARRIER => p.wind_barrier,
+            vr::BUFFETING => p.buffeting,
+            _ => return Err(no_variable("Boolean", vr)),
+        })
+    }
+
+    fn set_boolean(&mut self, vr: ValueReference, value: bool) -> UnitResult<()> {
+        let p = &mut self.params;
+        let f = match vr {
+            vr::RIGID_SUPPORTS => &mut p.rigid_supports,
+            vr::WIND_BARRIER => &mut p.wind_barrier,
+            vr::BUFFETING => &mut p.buffeting,
+            _ => return Err(no_variable("Boolean", vr)),
+        };
+        *f = value;
+        Ok(())
+    }
+
+    fn get_string(&self, vr: ValueReference) -> UnitResult<String> {
+        let p = &self.params;
+        Ok(match vr {
+            vr::MASS_MATRIX => p.mass_matrix.clone(),
+            vr::STIFFNESS_MATRIX => p.stiffness_matrix.clone(),
+            vr::DOF_MAP => p.dof_map.clone(),
+            _ => return Err(no_variable("String", vr)),
+        })
+    }
+
+    fn set_string(&mut self, vr: ValueReference, value: &str) -> UnitResult<()> {
+        let p = &mut self.params;
+        let f = match vr {
+            vr::MASS_MATRIX => &mut p.mass_matrix,
+            vr::STIFFNESS_MATRIX => &mut p.stiffness_matrix,
+            vr::DOF_MAP => &mut p.dof_map,
+            _ => return Err(no_variable("String", vr)),
+        };
+        *f = value.to_string();
+        Ok(())
+    }
+}
+
+fmi2_export::export_fmu!(Bridge);

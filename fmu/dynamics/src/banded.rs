@@ -1,0 +1,220 @@
+//! Symmetric banded matrices (lower band stored row by row) with an in-place Cholesky factorisation
+//! A = L·Lᵀ and the matching solves; the work per solve is O(n·b) for half-bandwidth b.
+
+use serde::{Deserialize, Serialize};
+
+/// A symmetric n×n matrix with A[i][j] = 0 for |i − j| > b; row i stores columns i−b … i.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SymBand {
+    n: usize,
+    b: usize,
+    data: Vec<f64>,
+}
+
+/// Why a Cholesky factorisation failed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NotPositiveDefinite {
+    /// The 0-based row whose pivot was not positive.
+    pub row: usize,
+    /// The pivot value found.
+    pub pivot: f64,
+}
+
+impl std::fmt::Display for NotPositiveDefinite {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "matrix is not positive definite: pivot {} at row {} (1-based) — a mechanism, an unsupported rigid-body mode or a non-positive mass/stiffness",
+            self.pivot,
+            self.row + 1
+        )
+    }
+}
+
+impl SymBand {
+    /// A zero matrix of order `n` and half-bandwidth `b`.
+    pub fn zeros(n: usize, b: usize) -> Self {
+        let b = b.min(n.saturating_sub(1));
+        Self {
+            n,
+            b,
+            data: vec![0.0; n * (b + 1)],
+        }
+    }
+
+    /// Order n.
+    pub fn n(&self) -> usize {
+        self.n
+    }
+
+    /// Half-bandwidth b.
+    pub fn bandwidth(&self) -> usize {
+        self.b
+    }
+
+    #[inline]
+    fn idx(&self, i: usize, j: usize) -> usize {
+        // Row i holds columns i−b … i at offsets 0 … b.
+        i * (self.b + 1) + self.b + j - i
+    }
+
+    /// A[i][j] (0 outside the band).
+    pub fn get(&self, i: usize, j: usize) -> f64 {
+        let (i, j) = if i >= j { (i, j) } else { (j, i) };
+        if i - j > self.b {
+            0.0
+        } else {
+            self.data[self.idx(i, j)]
+        }
+    }
+
+    /// A[i][j] += value (and its mirror); `false` if (i, j) lies outside the band.
+    pub fn add(&mut self, i: usize, j: usize, value: f64) -> bool {
+        let (i, j) = if i >= j { (i, j) } else { (j, i) };
+        if i - j > self.b {
+            return false;
+        }
+        let k = self.idx(i, j);
+        self.data[k] += value;
+        true
+    }
+
+    /// a·self + c·other (same order and bandwidth).
+    pub fn combine(&self, a: f64, other: &SymBand, c: f64) -> Option<SymBand> {
+        if self.n != other.n || self.b != other.b {
+            return None;
+        }
+        let data = self
+            .data
+            .iter()
+            .zip(&other.data)
+            .map(|(x, y)| a * x + c * y)
+            .collect();
+        Some(SymBand {
+            n: self.n,
+            b: self.b,
+            data,
+        })
+    }
+
+    /// y = A·x.
+    pub fn mul_vec(&self, x: &[f64], y: &mut [f64]) {
+        let (n, b) = (self.n, self.b);
+        y.iter_mut().for_each(|v| *v = 0.0);
+        for i in 0..n {
+            let j0 = i.saturating_sub(b);
+            let row = &self.data[self.idx(i, j0)..=self.idx(i, i)];
+            let xi = x[i];
+            let mut s = 0.0;
+            for (r, j) in row[..row.len() - 1].iter().zip(j0..i) {
+                s += r * x[j];
+                y[j] += r * xi;
+            }
+            y[i] += s + row[row.len() - 1] * xi;
+        }
+    }
+
+    /// The Cholesky factor L (A = L·Lᵀ), stored in the same band layout.
+    pub fn cholesky(&self) -> Result<BandCholesky, NotPositiveDefinite> {
+        let (n, b) = (self.n, self.b);
+        let mut l = self.clone();
+        for i in 0..n {
+            let j0 = i.saturating_sub(b);
+            for j in j0..=i {
+                let k0 = j0.max(j.saturating_sub(b));
+                let mut s = l.data[l.idx(i, j)];
+                let (ri, rj) = (l.idx(i, k0), l.idx(j, k0));
+                for k in 0..(j - k0) {
+                    s -= l.data[ri + k] * l.data[rj + k];
+                }
+                if i == j {
+                    if !(s > 0.0 && s.is_finite()) {
+                        return Err(NotPositiveDefinite { row: i, pivot: s });
+                    }
+                    let d = l.idx(i, i);
+                    l.data[d] = s.sqrt();
+                } else {
+                    let d = l.data[l.idx(j, j)];
+                    let k = l.idx(i, j);
+                    l.data[k] = s / d;
+                }
+            }
+        }
+        Ok(BandCholesky { l })
+    }
+
+    /// The dense copy (for eigen-solutions and tests).
+    pub fn to_dense(&self) -> nalgebra::DMatrix<f64> {
+        nalgebra::DMatrix::from_fn(self.n, self.n, |i, j| self.get(i, j))
+    }
+}
+
+/// A Cholesky factor L of a symmetric positive definite banded matrix.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct BandCholesky {
+    l: SymBand,
+}
+
+impl BandCholesky {
+    /// Solve A·x = f in place (x overwrites f): L·y = f, then Lᵀ·x = y.
+    pub fn solve_in_place(&self, f: &mut [f64]) {
+        let l = &self.l;
+        let (n, b) = (l.n, l.b);
+        for i in 0..n {
+            let j0 = i.saturating_sub(b);
+            let row = &l.data[l.idx(i, j0)..=l.idx(i, i)];
+            let mut s = f[i];
+            for (r, y) in row[..row.len() - 1].iter().zip(&f[j0..i]) {
+                s -= r * y;
+            }
+            f[i] = s / row[row.len() - 1];
+        }
+        for i in (0..n).rev() {
+            let j0 = i.saturating_sub(b);
+            let row = &l.data[l.idx(i, j0)..=l.idx(i, i)];
+            let xi = f[i] / row[row.len() - 1];
+            f[i] = xi;
+            for (r, y) in row[..row.len() - 1].iter().zip(&mut f[j0..i]) {
+                *y -= r * xi;
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+    use super::*;
+
+    #[test]
+    fn factor_and_solve_match_dense() {
+        let (n, b) = (9, 3);
+        let mut a = SymBand::zeros(n, b);
+        for i in 0..n {
+            a.add(i, i, 10.0 + i as f64);
+            for j in i.saturating_sub(b)..i {
+                a.add(i, j, 1.0 / (1.0 + (i + j) as f64));
+            }
+        }
+        let x: Vec<f64> = (0..n).map(|i| (i as f64).sin() + 0.3).collect();
+        let mut f = vec![0.0; n];
+        a.mul_vec(&x, &mut f);
+        let dense = a.to_dense() * nalgebra::DVector::from_vec(x.clone());
+        for i in 0..n {
+            assert!((dense[i] - f[i]).abs() < 1e-12);
+        }
+        a.cholesky().unwrap().solve_in_place(&mut f);
+        for i in 0..n {
+            assert!((f[i] - x[i]).abs() < 1e-12, "{i}: {} vs {}", f[i], x[i]);
+        }
+    }
+
+    #[test]
+    fn indefinite_matrix_is_reported() {
+        let mut a = SymBand::zeros(2, 1);
+        a.add(0, 0, 1.0);
+        a.add(1, 0, 2.0);
+        a.add(1, 1, 1.0);
+        assert_eq!(a.cholesky().unwrap_err().row, 1);
+    }
+}
