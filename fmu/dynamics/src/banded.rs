@@ -100,17 +100,19 @@ impl SymBand {
     /// y = A·x.
     pub fn mul_vec(&self, x: &[f64], y: &mut [f64]) {
         let (n, b) = (self.n, self.b);
-        y.iter_mut().for_each(|v| *v = 0.0);
+        y[..n].iter_mut().for_each(|v| *v = 0.0);
         for i in 0..n {
             let j0 = i.saturating_sub(b);
             let row = &self.data[self.idx(i, j0)..=self.idx(i, i)];
+            let (off, diag) = row.split_at(row.len() - 1);
             let xi = x[i];
+            let (ys, yi) = y[j0..=i].split_at_mut(i - j0);
             let mut s = 0.0;
-            for (r, j) in row[..row.len() - 1].iter().zip(j0..i) {
-                s += r * x[j];
-                y[j] += r * xi;
+            for ((r, xj), yj) in off.iter().zip(&x[j0..i]).zip(ys.iter_mut()) {
+                s += r * xj;
+                *yj += r * xi;
             }
-            y[i] += s + row[row.len() - 1] * xi;
+            yi[0] += s + diag[0] * xi;
         }
     }
 
