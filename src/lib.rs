@@ -1,5 +1,9 @@
 //! railcosim: wind–train–bridge co-simulation with FMI 2.0 units and a master.
 
+pub mod algorithm;
 pub mod fmi2;
 pub mod logging;
 pub mod package;
+pub mod record;
+pub mod ssp;
+pub mod system;

@@ -1,0 +1,224 @@
+//! Iterative strong coupling (intersystem iteration): every unit's state is saved, the units step, the
+//! coupled values are exchanged, and — until their largest change is below atol + rtol·|value| — the
+//! states are restored and the step is repeated with the new (optionally Aitken-relaxed) values.
+//!
+//! A sweep steps the units either all from the same guesses (Jacobi sweep: every connection is
+//! iterated) or one after another in a given order (Gauss–Seidel sweep: a unit gets the values of the
+//! units stepped before it in the same sweep, and only the connections from units later in the order
+//! are iterated). The Gauss–Seidel sweep of a two-unit force/displacement split is the classic
+//! Dirichlet–Neumann iteration: one scalar interface force per connection, which Aitken's relaxation
+//! makes converge in a few sweeps even where the plain iteration diverges.
+
+use super::{Algorithm, Coupled, RunError, StepStats};
+
+/// What to do when a step does not converge within the iteration limit.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum NonConvergence {
+    /// Stop the run with [`RunError::NotConverged`].
+    #[default]
+    Error,
+    /// Log a warning and accept the last iterate.
+    Warn,
+}
+
+/// Settings of the iteration.
+#[derive(Debug, Clone, PartialEq)]
+pub struct IterativeOptions {
+    /// Absolute tolerance of the iterated values.
+    pub atol: f64,
+    /// Relative tolerance of the iterated values.
+    pub rtol: f64,
+    /// Most sweeps (unit steps) per macro step.
+    pub max_iterations: u32,
+    /// Aitken's dynamic relaxation (else the fixed factor `relaxation`).
+    pub aitken: bool,
+    /// The relaxation factor (fixed, or Aitken's first).
+    pub relaxation: f64,
+    /// What a step that does not converge does.
+    pub on_non_convergence: NonConvergence,
+    /// Sweep the units one after another (Gauss–Seidel) rather than all from the same guesses.
+    pub gauss_seidel: bool,
+    /// The sweep order by unit index (empty: the system's order; missing units are appended).
+    pub order: Vec<usize>,
+}
+
+impl Default for IterativeOptions {
+    fn default() -> IterativeOptions {
+        IterativeOptions {
+            atol: 1e-10,
+            rtol: 1e-8,
+            max_iterations: 50,
+            aitken: false,
+            relaxation: 1.0,
+            on_non_convergence: NonConvergence::Error,
+            gauss_seidel: true,
+            order: Vec::new(),
+        }
+    }
+}
+
+/// Iterative coupling with rollback.
+#[derive(Debug, Clone, Default)]
+pub struct Iterative {
+    /// The settings.
+    pub options: IterativeOptions,
+    /// The iterated connections: (destination unit, index of the connection into it).
+    iterated: Vec<(usize, usize)>,
+    /// For each unit, the range of its iterated connections in `iterated` (sorted by unit order).
+    guess: Vec<f64>,
+    residual: Vec<f64>,
+    previous_residual: Vec<f64>,
+}
+
+impl Iterative {
+    /// Iterative coupling with `options`.
+    pub fn new(options: IterativeOptions) -> Iterative {
+        Iterative {
+            options,
+            ..Iterative::default()
+        }
+    }
+
+    fn sweep(&mut self, coupled: &mut Coupled, t: f64, h: f64) -> Result<(), RunError> {
+        let o = &self.options;
+        if !o.gauss_seidel {
+            for &u in &o.order {
+                coupled.gather(u);
+            }
+        }
+        let mut next = 0;
+        for &u in &o.order {
+            if o.gauss_seidel {
+                coupled.gather(u);
+            }
+            while let Some(&(v, k)) = self.iterated.get(next) {
+                if v != u {
+                    break;
+                }
+                coupled.set_incoming(u, k, self.guess[next]);
+                next += 1;
+            }
+            coupled.slots[u]
+                .advance(t, h, false)
+                .map_err(|e| RunError::unit(t, e))?;
+        }
+        Ok(())
+    }
+}
+
+impl Algorithm for Iterative {
+    fn name(&self) -> &'static str {
+        "iterative"
+    }
+
+    fn prepare(&mut self, coupled: &mut Coupled) -> Result<(), RunError> {
+        if let Some(slot) = coupled.slots.iter().find(|s| !s.instance.can_save_state()) {
+            return Err(RunError::Settings(format!(
+                "iterative coupling needs every unit to save and restore its state, but \"{}\" does not declare \
+                 canGetAndSetFMUstate=\"true\"; use jacobi or gauss-seidel",
+                slot.instance.name()
+            )));
+        }
+        if self.options.max_iterations == 0 {
+            return Err(RunError::Settings(
+                "the maximum number of iterations must be at least 1".into(),
+            ));
+        }
+        let n = coupled.slots.len();
+        if let Some(&bad) = self.options.order.iter().find(|&&i| i >= n) {
+            return Err(RunError::Settings(format!("iteration order: no unit {bad}")));
+        }
+        for i in 0..n {
+            if !self.options.order.contains(&i) {
+                self.options.order.push(i);
+            }
+        }
+        let position = |u: usize| self.options.order.iter().position(|&x| x == u).unwrap_or(0);
+        self.iterated.clear();
+        for &u in &self.options.order {
+            for k in 0..coupled.incoming(u) {
+                let from = coupled.incoming_from(u, k);
+                if !self.options.gauss_seidel || position(from) >= position(u) {
+                    self.iterated.push((u, k));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn step(&mut self, coupled: &mut Coupled, t: f64, h: f64) -> Result<StepStats, RunError> {
+        let fail = |e| RunError::unit(t, e);
+        let (atol, rtol, aitken, max_iterations) = (
+            self.options.atol,
+            self.options.rtol,
+            self.options.aitken,
+            self.options.max_iterations,
+        );
+        for slot in &mut coupled.slots {
+            slot.save().map_err(fail)?;
+        }
+        // First guess: the values at t (what Jacobi would use).
+        self.guess.clear();
+        self.guess
+            .extend(self.iterated.iter().map(|&(u, k)| coupled.incoming_value(u, k)));
+        let mut omega = self.options.relaxation;
+        let mut residual = f64::INFINITY;
+        let mut iterations = 0;
+        while iterations < max_iterations {
+            if iterations > 0 {
+                for slot in &mut coupled.slots {
+                    slot.restore().map_err(fail)?;
+                }
+            }
+            iterations += 1;
+            self.sweep(coupled, t, h)?;
+            std::mem::swap(&mut self.residual, &mut self.previous_residual);
+            self.residual.clear();
+            residual = 0.0;
+            for (i, &(u, k)) in self.iterated.iter().enumerate() {
+                let new = coupled.incoming_value(u, k);
+                let r = new - self.guess[i];
+                self.residual.push(r);
+                residual = f64::max(residual, r.abs() / (atol + rtol * new.abs()));
+            }
+            if residual <= 1.0 {
+                return Ok(StepStats {
+                    iterations,
+                    converged: true,
+                    residual,
+                });
+            }
+            if aitken && iterations > 1 {
+                let mut num = 0.0;
+                let mut den = 0.0;
+                for (r, p) in self.residual.iter().zip(&self.previous_residual) {
+                    let d = r - p;
+                    num += p * d;
+                    den += d * d;
+                }
+                if den > 0.0 {
+                    omega = -omega * num / den;
+                }
+            }
+            for (g, r) in self.guess.iter_mut().zip(&self.residual) {
+                *g += omega * r;
+            }
+        }
+        if residual.is_nan() || self.options.on_non_convergence == NonConvergence::Error {
+            return Err(RunError::NotConverged {
+                time: t,
+                iterations,
+                residual,
+            });
+        }
+        log::warn!(
+            "at t = {t} s: the coupled values did not converge in {iterations} iterations (scaled change \
+             {residual:.3e}); accepting the last iterate"
+        );
+        Ok(StepStats {
+            iterations,
+            converged: false,
+            residual,
+        })
+    }
+}

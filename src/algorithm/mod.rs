@@ -1,0 +1,250 @@
+//! Master algorithms behind one interface ([`Algorithm`]): Jacobi, Gauss–Seidel and iterative strong
+//! coupling with rollback; and the run loop ([`run`]) that advances a system over communication
+//! points `start + n·h`.
+
+mod coupled;
+mod gauss_seidel;
+mod iterative;
+mod jacobi;
+
+pub use coupled::{Coupled, Ports, Slot};
+pub use gauss_seidel::GaussSeidel;
+pub use iterative::{Iterative, IterativeOptions, NonConvergence};
+pub use jacobi::Jacobi;
+
+use crate::fmi2::Fmi2Error;
+use crate::system::Resolved;
+
+/// What one macro step took.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StepStats {
+    /// How many times each unit stepped (1 for the non-iterative algorithms).
+    pub iterations: u32,
+    /// Whether the coupled values converged (always true for the non-iterative algorithms).
+    pub converged: bool,
+    /// The last scaled change of the coupled inputs (≤ 1 means converged; 0 if not iterating).
+    pub residual: f64,
+}
+
+/// A strategy that advances all units over one macro step.
+pub trait Algorithm: Send {
+    /// A short name ("jacobi", "gauss-seidel", "iterative").
+    fn name(&self) -> &'static str;
+
+    /// Called once after initialization; checks the units can do what the algorithm needs.
+    fn prepare(&mut self, _coupled: &mut Coupled) -> Result<(), RunError> {
+        Ok(())
+    }
+
+    /// Advances every unit from `t` to `t + h`; on return every observed value is at `t + h`.
+    fn step(&mut self, coupled: &mut Coupled, t: f64, h: f64) -> Result<StepStats, RunError>;
+}
+
+/// Why a run stopped early.
+#[derive(Debug, thiserror::Error)]
+pub enum RunError {
+    /// A unit answered an error (or the master refused a call the state forbids).
+    #[error("{}{source}", if time.is_nan() { String::new() } else { format!("at t = {time} s: ") })]
+    Unit {
+        /// The communication point at the start of the failing step, s.
+        time: f64,
+        /// The call and the unit's message.
+        #[source]
+        source: Fmi2Error,
+    },
+    /// Iterative coupling did not converge and the options make that an error.
+    #[error("at t = {time} s: the coupled inputs did not converge in {iterations} iterations (scaled change {residual:.3e} > 1)")]
+    NotConverged {
+        /// The communication point at the start of the step, s.
+        time: f64,
+        /// Iterations made.
+        iterations: u32,
+        /// The last scaled change.
+        residual: f64,
+    },
+    /// The run's settings are unusable.
+    #[error("{0}")]
+    Settings(String),
+    /// The observer (recorder) failed.
+    #[error("recording: {0}")]
+    Record(#[from] std::io::Error),
+}
+
+impl RunError {
+    /// A unit error at `time`.
+    pub fn unit(time: f64, source: Fmi2Error) -> RunError {
+        RunError::Unit { time, source }
+    }
+}
+
+/// Start, stop, step and what to tell the units.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunSettings {
+    /// Start time, s.
+    pub start: f64,
+    /// Stop time, s.
+    pub stop: f64,
+    /// Macro (communication) step, s.
+    pub step: f64,
+    /// Tolerance passed to `fmi2SetupExperiment`, if any.
+    pub tolerance: Option<f64>,
+    /// Turn on the units' debug logging.
+    pub logging: bool,
+}
+
+impl RunSettings {
+    /// The number of macro steps: the last communication point is `stop` (a final partial step is
+    /// shortened to land on it).
+    pub fn steps(&self) -> Result<u64, RunError> {
+        let span = self.stop - self.start;
+        if !(self.step > 0.0 && self.step.is_finite()) {
+            return Err(RunError::Settings(format!(
+                "the step size must be positive, not {}",
+                self.step
+            )));
+        }
+        if !(span >= 0.0 && span.is_finite()) {
+            return Err(RunError::Settings(format!(
+                "the stop time {} must not be before the start time {}",
+                self.stop, self.start
+            )));
+        }
+        let n = (span / self.step * (1.0 - 1e-12)).ceil();
+        if n > 1e12 {
+            return Err(RunError::Settings(format!("{n} steps are too many")));
+        }
+        // n is a non-negative whole number below 1e12.
+        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+        Ok(n as u64)
+    }
+
+    /// Communication point `n`: `start + n·h`, the last one exactly `stop`.
+    pub fn point(&self, n: u64, steps: u64) -> f64 {
+        if n >= steps {
+            self.stop
+        } else {
+            // Step counts are far below 2^53.
+            #[allow(clippy::cast_precision_loss)]
+            let t = self.start + n as f64 * self.step;
+            t
+        }
+    }
+}
+
+/// Receives the state after initialization and after every macro step.
+pub trait Observer {
+    /// Called once before the first step, to choose what to observe.
+    fn attach(&mut self, _resolved: &Resolved, _coupled: &mut Coupled) -> Result<(), RunError> {
+        Ok(())
+    }
+    /// Called at `t` = start and after each step (step index `n`, 0 for the start; `last` for the
+    /// final point).
+    fn observe(
+        &mut self,
+        n: u64,
+        t: f64,
+        last: bool,
+        coupled: &Coupled,
+        stats: &StepStats,
+    ) -> Result<(), RunError>;
+    /// Called once at the end (also after an error).
+    fn finish(&mut self) -> Result<(), RunError> {
+        Ok(())
+    }
+}
+
+/// What a run did.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct RunSummary {
+    /// Macro steps taken.
+    pub steps: u64,
+    /// Iterations per step (for the iterative algorithm; all 1 otherwise).
+    pub iterations: Vec<u32>,
+    /// Steps that did not converge (accepted with a warning).
+    pub not_converged: u64,
+    /// The time reached, s.
+    pub end_time: f64,
+}
+
+/// Instantiates, initializes and runs `resolved` with `algorithm`; the observer sees every step.
+/// On an error the observer has received every completed step (and `finish`).
+pub fn run(
+    resolved: &Resolved,
+    algorithm: &mut dyn Algorithm,
+    settings: &RunSettings,
+    observer: &mut dyn Observer,
+    progress: &mut dyn FnMut(u64, u64),
+) -> Result<RunSummary, RunError> {
+    let steps = settings.steps()?;
+    let mut coupled = Coupled::instantiate(resolved, settings.logging)?;
+    observer.attach(resolved, &mut coupled)?;
+    let result = run_steps(
+        resolved,
+        algorithm,
+        settings,
+        observer,
+        progress,
+        &mut coupled,
+        steps,
+    );
+    let finished = observer.finish();
+    let summary = result?;
+    finished?;
+    coupled.terminate()?;
+    Ok(summary)
+}
+
+fn run_steps(
+    resolved: &Resolved,
+    algorithm: &mut dyn Algorithm,
+    settings: &RunSettings,
+    observer: &mut dyn Observer,
+    progress: &mut dyn FnMut(u64, u64),
+    coupled: &mut Coupled,
+    steps: u64,
+) -> Result<RunSummary, RunError> {
+    coupled.initialize(resolved, settings.start, Some(settings.stop), settings.tolerance)?;
+    algorithm.prepare(coupled)?;
+    let mut summary = RunSummary {
+        end_time: settings.start,
+        ..RunSummary::default()
+    };
+    let initial = StepStats {
+        iterations: 0,
+        converged: true,
+        residual: 0.0,
+    };
+    observer.observe(0, settings.start, steps == 0, coupled, &initial)?;
+    for n in 0..steps {
+        let t = settings.point(n, steps);
+        let t_next = settings.point(n + 1, steps);
+        let stats = algorithm.step(coupled, t, t_next - t)?;
+        coupled.time = t_next;
+        summary.steps = n + 1;
+        summary.end_time = t_next;
+        summary.iterations.push(stats.iterations);
+        if !stats.converged {
+            summary.not_converged += 1;
+        }
+        observer.observe(n + 1, t_next, n + 1 == steps, coupled, &stats)?;
+        progress(n + 1, steps);
+    }
+    Ok(summary)
+}
+
+/// An observer that keeps nothing.
+#[derive(Debug, Default)]
+pub struct Discard;
+
+impl Observer for Discard {
+    fn observe(
+        &mut self,
+        _n: u64,
+        _t: f64,
+        _last: bool,
+        _c: &Coupled,
+        _s: &StepStats,
+    ) -> Result<(), RunError> {
+        Ok(())
+    }
+}

@@ -1,0 +1,287 @@
+//! Streaming results: a CSV file with `time` and the selected variables (`component.variable [unit]`
+//! headers), written row by row as the run goes so that an interrupted run keeps every complete row.
+
+use std::io::Write;
+
+use crate::algorithm::{Coupled, Observer, RunError, StepStats};
+use crate::fmi2::{BaseType, Causality};
+use crate::system::Resolved;
+
+/// Whether `name` matches `pattern`: `*` matches any run of characters, `?` any one character.
+pub fn matches(pattern: &str, name: &str) -> bool {
+    let p: Vec<char> = pattern.chars().collect();
+    let n: Vec<char> = name.chars().collect();
+    let (mut pi, mut ni) = (0, 0);
+    let mut star: Option<(usize, usize)> = None;
+    while ni < n.len() {
+        if pi < p.len() && (p[pi] == '?' || p[pi] == n[ni]) {
+            pi += 1;
+            ni += 1;
+        } else if pi < p.len() && p[pi] == '*' {
+            star = Some((pi, ni));
+            pi += 1;
+        } else if let Some((sp, sn)) = star {
+            pi = sp + 1;
+            ni = sn + 1;
+            star = Some((sp, sn + 1));
+        } else {
+            return false;
+        }
+    }
+    p[pi..].iter().all(|&c| c == '*')
+}
+
+/// One recorded column.
+#[derive(Debug, Clone)]
+struct Column {
+    unit: usize,
+    base: BaseType,
+    slot: usize,
+}
+
+/// Writes the selected variables to a CSV stream.
+pub struct Recorder<W: Write> {
+    out: W,
+    patterns: Vec<String>,
+    every: u64,
+    flush_each_row: bool,
+    columns: Vec<Column>,
+    header: Vec<String>,
+    line: String,
+    rows: u64,
+    iterations: bool,
+}
+
+impl<W: Write> Recorder<W> {
+    /// A recorder of the variables matching any of `patterns` (`unit.var*`; empty: every output),
+    /// writing every `every`-th step (and the first and last point).
+    pub fn new(out: W, patterns: Vec<String>, every: u64) -> Recorder<W> {
+        Recorder {
+            out,
+            patterns,
+            every: every.max(1),
+            flush_each_row: true,
+            columns: Vec::new(),
+            header: Vec::new(),
+            line: String::new(),
+            rows: 0,
+            iterations: false,
+        }
+    }
+
+    /// Flush after every row (default) or let the writer buffer (rows are still written whole).
+    pub fn flush_each_row(mut self, on: bool) -> Recorder<W> {
+        self.flush_each_row = on;
+        self
+    }
+
+    /// Adds an `iterations` column (iterations of the macro step ending at the row's time).
+    pub fn with_iterations(mut self, on: bool) -> Recorder<W> {
+        self.iterations = on;
+        self
+    }
+
+    /// The column headers after [`Observer::attach`].
+    pub fn header(&self) -> &[String] {
+        &self.header
+    }
+
+    /// Rows written so far.
+    pub fn rows(&self) -> u64 {
+        self.rows
+    }
+
+    /// The underlying writer.
+    pub fn into_inner(self) -> W {
+        self.out
+    }
+}
+
+impl<W: Write> Observer for Recorder<W> {
+    fn attach(&mut self, resolved: &Resolved, coupled: &mut Coupled) -> Result<(), RunError> {
+        let mut unmatched: Vec<&String> = self.patterns.iter().collect();
+        for (u, c) in resolved.components.iter().enumerate() {
+            let md = c.fmu.description();
+            for v in &md.model_variables {
+                if v.base_type() == BaseType::String {
+                    continue;
+                }
+                let name = format!("{}.{}", c.name, v.name);
+                let selected = if self.patterns.is_empty() {
+                    v.causality == Causality::Output
+                } else {
+                    let hit: Vec<usize> = (0..unmatched.len())
+                        .filter(|&i| matches(unmatched[i], &name))
+                        .collect();
+                    let any = self.patterns.iter().any(|p| matches(p, &name));
+                    for i in hit.into_iter().rev() {
+                        unmatched.remove(i);
+                    }
+                    any
+                };
+                if !selected {
+                    continue;
+                }
+                let slot = coupled.observe(u, v.base_type(), v.value_reference);
+                self.columns.push(Column {
+                    unit: u,
+                    base: v.base_type(),
+                    slot,
+                });
+                let header = match md.effective_unit(v) {
+                    Some(unit) if !unit.is_empty() => format!("{name} [{unit}]"),
+                    _ => name,
+                };
+                self.header.push(header);
+            }
+        }
+        if let Some(p) = unmatched.first() {
+            return Err(RunError::Settings(format!(
+                "--record '{p}' matches no variable (names are component.variable)"
+            )));
+        }
+        let mut line = String::from("time [s]");
+        if self.iterations {
+            line.push_str(",iterations");
+        }
+        for h in &self.header {
+            line.push(',');
+            line.push_str(&csv_field(h));
+        }
+        line.push('\n');
+        self.out.write_all(line.as_bytes())?;
+        self.out.flush()?;
+        Ok(())
+    }
+
+    fn observe(
+        &mut self,
+        n: u64,
+        t: f64,
+        last: bool,
+        coupled: &Coupled,
+        stats: &StepStats,
+    ) -> Result<(), RunError> {
+        if !n.is_multiple_of(self.every) && !last {
+            return Ok(());
+        }
+        self.line.clear();
+        self.line.push_str(&format!("{t}"));
+        if self.iterations {
+            self.line.push_str(&format!(",{}", stats.iterations));
+        }
+        for c in &self.columns {
+            self.line
+                .push_str(&format!(",{}", coupled.value(c.unit, c.base, c.slot)));
+        }
+        self.line.push('\n');
+        // One write per row: a buffered writer never splits a row across an interruption point that
+        // we flush at.
+        self.out.write_all(self.line.as_bytes())?;
+        if self.flush_each_row {
+            self.out.flush()?;
+        }
+        self.rows += 1;
+        Ok(())
+    }
+
+    fn finish(&mut self) -> Result<(), RunError> {
+        self.out.flush()?;
+        Ok(())
+    }
+}
+
+fn csv_field(text: &str) -> String {
+    if text.contains([',', '"', '\n']) {
+        format!("\"{}\"", text.replace('"', "\"\""))
+    } else {
+        text.to_string()
+    }
+}
+
+/// Keeps the selected values in memory (for tests and library use): one row per observation.
+#[derive(Debug, Default, Clone)]
+pub struct Table {
+    /// `component.variable` per column.
+    pub names: Vec<String>,
+    /// Time of each row.
+    pub time: Vec<f64>,
+    /// Rows of values, one per name.
+    pub rows: Vec<Vec<f64>>,
+    /// Iterations of the macro step ending at each row (0 at the start).
+    pub iterations: Vec<u32>,
+    columns: Vec<Column>,
+}
+
+impl Table {
+    /// A table of the given `component.variable` names (exact names).
+    pub fn new(names: &[&str]) -> Table {
+        Table {
+            names: names.iter().map(|s| s.to_string()).collect(),
+            ..Table::default()
+        }
+    }
+
+    /// The column of `name`.
+    pub fn column(&self, name: &str) -> Option<Vec<f64>> {
+        let i = self.names.iter().position(|n| n == name)?;
+        Some(self.rows.iter().map(|r| r[i]).collect())
+    }
+}
+
+impl Observer for Table {
+    fn attach(&mut self, resolved: &Resolved, coupled: &mut Coupled) -> Result<(), RunError> {
+        for name in &self.names {
+            let found = resolved.components.iter().enumerate().find_map(|(u, c)| {
+                let var = name.strip_prefix(c.name.as_str())?.strip_prefix('.')?;
+                c.fmu
+                    .description()
+                    .variable(var)
+                    .map(|v| (u, v.base_type(), v.value_reference))
+            });
+            let Some((unit, base, vr)) = found else {
+                return Err(RunError::Settings(format!(
+                    "no variable \"{name}\" in the system"
+                )));
+            };
+            let slot = coupled.observe(unit, base, vr);
+            self.columns.push(Column { unit, base, slot });
+        }
+        Ok(())
+    }
+
+    fn observe(
+        &mut self,
+        _n: u64,
+        t: f64,
+        _last: bool,
+        coupled: &Coupled,
+        stats: &StepStats,
+    ) -> Result<(), RunError> {
+        self.time.push(t);
+        self.iterations.push(stats.iterations);
+        self.rows.push(
+            self.columns
+                .iter()
+                .map(|c| coupled.value(c.unit, c.base, c.slot))
+                .collect(),
+        );
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::matches;
+
+    #[test]
+    fn glob_patterns() {
+        assert!(matches("a.x*", "a.x"));
+        assert!(matches("a.x*", "a.x_in"));
+        assert!(!matches("a.x*", "b.x"));
+        assert!(matches("*.F_out", "spring.F_out"));
+        assert!(matches("ws?.mp[*].w", "ws1.mp[3].w"));
+        assert!(!matches("ws?.mp[*].w", "ws1.mp[3].v"));
+        assert!(matches("*", "anything"));
+    }
+}
