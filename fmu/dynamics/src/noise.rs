@@ -1,8 +1,11 @@
 //! Seeded, unit-variance, band-limited Gaussian noise: white noise through Butterworth high- and
 //! low-pass biquads (bilinear transform, RBJ Audio-EQ-Cookbook coefficients).
+//!
+//! The white input is uniform with unit variance: the narrow-band filter sums hundreds of input
+//! samples per correlation time, so its output is Gaussian by the central limit theorem (checked by
+//! the kurtosis test below) at a fraction of the cost of Gaussian input.
 
-use rand::SeedableRng;
-use rand_distr::{Distribution, StandardNormal};
+use rand::{Rng, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
 use serde::{Deserialize, Serialize};
 
@@ -45,6 +48,7 @@ pub struct BandLimitedNoise {
     state: [[f64; 4]; 2],
     scale: f64,
     rng: Xoshiro256PlusPlus,
+    warm_up: usize,
 }
 
 impl BandLimitedNoise {
@@ -73,24 +77,35 @@ impl BandLimitedNoise {
                 break;
             }
         }
-        let mut noise = Self {
+        let template = Self {
             sections,
             state: [[0.0; 4]; 2],
             scale: 1.0 / energy.sqrt(),
             rng: Xoshiro256PlusPlus::seed_from_u64(seed),
+            warm_up: (5.0 / (2.0 * std::f64::consts::PI * f_low * dt)).ceil() as usize,
+        };
+        Ok(template.fork(seed))
+    }
+
+    /// An independent process with the same band and sample interval, seeded with `seed`.
+    pub fn fork(&self, seed: u64) -> Self {
+        let mut noise = Self {
+            state: [[0.0; 4]; 2],
+            rng: Xoshiro256PlusPlus::seed_from_u64(seed),
+            ..self.clone()
         };
         // Run past the start-up transient (five time constants of the high-pass edge).
-        let warm_up = (5.0 / (2.0 * std::f64::consts::PI * f_low * dt)).ceil() as usize;
-        for _ in 0..warm_up {
+        for _ in 0..noise.warm_up {
             noise.sample();
         }
-        Ok(noise)
+        noise
     }
 
     /// The next sample.
     #[inline]
     pub fn sample(&mut self) -> f64 {
-        let x: f64 = StandardNormal.sample(&mut self.rng);
+        // Uniform on [−√3, √3): zero mean, unit variance.
+        let x = (self.rng.gen::<f64>() - 0.5) * (2.0 * 3f64.sqrt());
         let [hp, lp] = &self.sections;
         let [s0, s1] = &mut self.state;
         self.scale * lp.apply(hp.apply(x, s0), s1)
@@ -135,6 +150,9 @@ mod tests {
         // estimate has a standard deviation of ≈ 1.3 %; ±6 % is a 4.5σ bound.
         assert!((var - 1.0).abs() < 0.06, "variance {var}");
         assert!(mean.abs() < 0.05, "mean {mean}");
+        // Gaussian output: kurtosis 3 (uniform input alone would give 1.8).
+        let kurt = x.iter().map(|v| (v - mean).powi(4)).sum::<f64>() / x.len() as f64 / (var * var);
+        assert!((kurt - 3.0).abs() < 0.15, "kurtosis {kurt}");
     }
 
     #[test]
@@ -160,12 +178,18 @@ mod tests {
             c.sample();
         }
         let mut d = a.clone();
+        let mut e = BandLimitedNoise::new(1.0, 50.0, 1e-3, 99).unwrap().fork(11);
+        for _ in 0..100 {
+            e.sample();
+        }
         let xa: Vec<f64> = (0..50).map(|_| a.sample()).collect();
         let xb: Vec<f64> = (0..50).map(|_| b.sample()).collect();
         let xd: Vec<f64> = (0..50).map(|_| d.sample()).collect();
         let xc: Vec<f64> = (0..50).map(|_| c.sample()).collect();
         assert_eq!(xa, xb);
         assert_eq!(xa, xd);
+        let xe: Vec<f64> = (0..50).map(|_| e.sample()).collect();
+        assert_eq!(xa, xe, "a fork with the same seed is the same process");
         assert_ne!(xa, xc);
     }
 

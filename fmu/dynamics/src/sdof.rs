@@ -19,8 +19,11 @@ pub struct Oscillator {
 pub struct ExactStep {
     /// Step length, s.
     pub h: f64,
-    osc: Oscillator,
     phi: [f64; 4],
+    /// 1/ω², 2ζω and 1/(hω²), precomputed for the particular solution.
+    inv_w2: f64,
+    two_zeta_w: f64,
+    inv_hw2: f64,
 }
 
 /// sin(x)/x, accurate near 0.
@@ -59,20 +62,66 @@ impl ExactStep {
             (decay * ((mu * h).cosh() + z * w * s), decay * s)
         };
         let phi = [a0, a1, -w * w * a1, a0 - 2.0 * z * w * a1];
-        Self { h, osc, phi }
+        Self {
+            h,
+            phi,
+            inv_w2: 1.0 / (w * w),
+            two_zeta_w: 2.0 * z * w,
+            inv_hw2: 1.0 / (h * w * w),
+        }
     }
 
     /// Advance (y, v) by h under a load per unit modal mass varying linearly from f0 to f1.
     #[inline]
     pub fn step(&self, y: &mut f64, v: &mut f64, f0: f64, f1: f64) {
-        let w2 = self.osc.omega * self.osc.omega;
-        let beta = (f1 - f0) / (self.h * w2);
-        let alpha = (f0 - 2.0 * self.osc.zeta * self.osc.omega * beta) / w2;
+        // Particular solution y_p = α + βτ of ÿ + 2ζωẏ + ω²y = f0 + (f1 − f0)τ/h.
+        let beta = (f1 - f0) * self.inv_hw2;
+        let alpha = (f0 - self.two_zeta_w * beta) * self.inv_w2;
         let dy = *y - alpha;
         let dv = *v - beta;
         let [p11, p12, p21, p22] = self.phi;
         *y = alpha + beta * self.h + p11 * dy + p12 * dv;
         *v = beta + p21 * dy + p22 * dv;
+    }
+}
+
+/// The exact steps of a bank of oscillators over one step length h as the linear recurrence
+/// y' = Φ₁₁y + Φ₁₂v + c₀f₀ + c₁f₁, v' = Φ₂₁y + Φ₂₂v + d₀f₀ + d₁f₁ (same result as [`ExactStep`]).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ExactBank {
+    /// Step length, s.
+    pub h: f64,
+    /// [Φ₁₁, Φ₁₂, Φ₂₁, Φ₂₂, c₀, c₁, d₀, d₁] per oscillator.
+    coef: Vec<[f64; 8]>,
+}
+
+impl ExactBank {
+    /// The recurrence coefficients of every oscillator for step h.
+    pub fn new(bank: &[Oscillator], h: f64) -> Self {
+        let coef = bank
+            .iter()
+            .map(|&osc| {
+                let st = ExactStep::new(osc, h);
+                let [p11, p12, p21, p22] = st.phi;
+                // α = a₀f₀ + a₁f₁ and β = b₀f₀ + b₁f₁ from the particular solution.
+                let a1 = -st.two_zeta_w * st.inv_w2 * st.inv_hw2;
+                let a0 = st.inv_w2 - a1;
+                let (b0, b1) = (-st.inv_hw2, st.inv_hw2);
+                let (e1, e2, e3) = (1.0 - p11, h - p12, 1.0 - p22);
+                [p11, p12, p21, p22, a0 * e1 + b0 * e2, a1 * e1 + b1 * e2, -p21 * a0 + b0 * e3, -p21 * a1 + b1 * e3]
+            })
+            .collect();
+        Self { h, coef }
+    }
+
+    /// Advance every (y, v) by h under loads per unit modal mass varying linearly from f0 to f1.
+    #[inline]
+    pub fn step(&self, y: &mut [f64], v: &mut [f64], f0: &[f64], f1: &[f64]) {
+        for ((((y, v), f0), f1), k) in y.iter_mut().zip(v.iter_mut()).zip(f0).zip(f1).zip(&self.coef) {
+            let (yi, vi) = (*y, *v);
+            *y = k[0] * yi + k[1] * vi + k[4] * f0 + k[5] * f1;
+            *v = k[2] * yi + k[3] * vi + k[6] * f0 + k[7] * f1;
+        }
     }
 }
 
@@ -131,6 +180,29 @@ mod tests {
         let expected_v = s / (w * w) * (1.0 - (w * t).cos());
         assert!((y - expected).abs() < 1e-12 * expected.abs().max(1.0), "{y} vs {expected}");
         assert!((v - expected_v).abs() < 1e-11, "{v} vs {expected_v}");
+    }
+
+    #[test]
+    fn bank_recurrence_equals_the_particular_solution_form() {
+        let bank = [osc(12.02, 0.0625), osc(39.57, 0.041), osc(0.5, 0.9)];
+        for h in [5e-5, 1e-3, 0.02] {
+            let b = ExactBank::new(&bank, h);
+            let (mut y, mut v) = (vec![0.1, -0.2, 0.3], vec![1.0, 0.5, -2.0]);
+            let (mut y2, mut v2) = (y.clone(), v.clone());
+            for n in 0..50 {
+                let f0: Vec<f64> = (0..3).map(|i| (n as f64 * 0.3 + i as f64).sin() * 100.0).collect();
+                let f1: Vec<f64> = (0..3).map(|i| ((n + 1) as f64 * 0.3 + i as f64).sin() * 100.0).collect();
+                b.step(&mut y, &mut v, &f0, &f1);
+                for i in 0..3 {
+                    ExactStep::new(bank[i], h).step(&mut y2[i], &mut v2[i], f0[i], f1[i]);
+                }
+            }
+            for i in 0..3 {
+                let scale = y2[i].abs().max(1e-3);
+                assert!((y[i] - y2[i]).abs() < 1e-10 * scale, "h {h}, mode {i}: {} vs {}", y[i], y2[i]);
+                assert!((v[i] - v2[i]).abs() < 1e-10 * v2[i].abs().max(1e-2), "h {h}, mode {i}: {} vs {}", v[i], v2[i]);
+            }
+        }
     }
 
     #[test]

@@ -12,7 +12,7 @@ use fmi2_export::unit::no_variable;
 use fmi2_export::{Environment, Log, ModelInfo, Unit, UnitError, UnitResult, ValueReference};
 use serde::{Deserialize, Serialize};
 
-use model::{Inputs, Model, Outputs, Parameters};
+use model::{Inputs, Model, Parameters};
 use variables::{vr, MAX_MODES, MAX_POINTS, MEASURING_POINTS};
 
 /// The unit: parameters, inputs, outputs and (after initialisation) the model.
@@ -22,8 +22,6 @@ pub struct Windshield {
     pub params: Parameters,
     /// Inputs as last set.
     pub inputs: Inputs,
-    /// Outputs at the current time.
-    pub outputs: Outputs,
     model: Option<Box<Model>>,
 }
 
@@ -35,7 +33,6 @@ impl Default for Windshield {
                 speed: 400.0 / 3.6,
                 ..Inputs::default()
             },
-            outputs: Outputs::default(),
             model: None,
         }
     }
@@ -85,11 +82,11 @@ impl Windshield {
         self.model.as_deref()
     }
 
-    fn refresh_outputs(&mut self) -> UnitResult<()> {
-        if let Some(m) = &self.model {
-            m.outputs(&self.inputs, &self.params, &mut self.outputs)?;
+    fn check_inputs(&self) -> UnitResult<()> {
+        match self.model.as_deref().and_then(|m| m.unused_input(&self.inputs)) {
+            Some(message) => Err(UnitError::new(message)),
+            None => Ok(()),
         }
-        Ok(())
     }
 }
 
@@ -104,7 +101,7 @@ impl Unit for Windshield {
 
     fn initialize(&mut self, env: &Environment, log: &dyn Log) -> UnitResult<()> {
         self.model = Some(Box::new(Model::new(&self.params, env, log)?));
-        self.refresh_outputs()
+        self.check_inputs()
     }
 
     fn do_step(&mut self, current_time: f64, step_size: f64, _log: &dyn Log) -> UnitResult<()> {
@@ -112,35 +109,48 @@ impl Unit for Windshield {
             return Err(UnitError::new("do_step before initialisation"));
         };
         let t_end = current_time + step_size;
-        m.step(t_end, &self.inputs, &self.params)?;
-        self.refresh_outputs()
+        m.step(t_end, &self.inputs, &self.params)
     }
 
     fn get_real(&self, vr: ValueReference) -> UnitResult<f64> {
-        let o = &self.outputs;
         if let Some(v) = real_field!(self, vr) {
             return Ok(*v);
         }
-        let v = match vr {
-            vr::FY => o.fy,
-            vr::FZ => o.fz,
+        // Outputs are computed from the state on demand (0 before initialisation).
+        let Some(m) = self.model.as_deref() else {
+            return match vr {
+                vr::FY | vr::FZ => Ok(0.0),
+                _ if indexed(vr, vr::W, 200, MAX_POINTS).is_some()
+                    || indexed(vr, vr::V, 200, MAX_POINTS).is_some()
+                    || indexed(vr, vr::Q, 100, MAX_MODES).is_some()
+                    || (vr::MP_W + 1..=vr::MP_V + MEASURING_POINTS as u32).contains(&vr) =>
+                {
+                    Ok(0.0)
+                }
+                _ => Err(no_variable("Real", vr)),
+            };
+        };
+        let mp = |j: u32| {
+            let j = (j - 1) as usize;
+            m.response(j / 6, (self.params.mp_point[j] - 1) as usize)
+        };
+        Ok(match vr {
+            vr::FY => m.forces(&self.inputs, &self.params).0,
+            vr::FZ => m.forces(&self.inputs, &self.params).1,
+            _ if (vr::MP_W + 1..=vr::MP_W + MEASURING_POINTS as u32).contains(&vr) => mp(vr - vr::MP_W).0,
+            _ if (vr::MP_V + 1..=vr::MP_V + MEASURING_POINTS as u32).contains(&vr) => mp(vr - vr::MP_V).1,
             _ => {
                 if let Some((s, k)) = indexed(vr, vr::W, 200, MAX_POINTS) {
-                    o.w[s][k]
+                    m.response(s, k).0
                 } else if let Some((s, k)) = indexed(vr, vr::V, 200, MAX_POINTS) {
-                    o.v[s][k]
+                    m.response(s, k).1
                 } else if let Some((s, i)) = indexed(vr, vr::Q, 100, MAX_MODES) {
-                    o.q[s][i]
-                } else if (vr::MP_W + 1..=vr::MP_W + MEASURING_POINTS as u32).contains(&vr) {
-                    o.mp_w[(vr - vr::MP_W - 1) as usize]
-                } else if (vr::MP_V + 1..=vr::MP_V + MEASURING_POINTS as u32).contains(&vr) {
-                    o.mp_v[(vr - vr::MP_V - 1) as usize]
+                    m.q(s, i)
                 } else {
                     return Err(no_variable("Real", vr));
                 }
             }
-        };
-        Ok(v)
+        })
     }
 
     fn set_real(&mut self, vr: ValueReference, value: f64) -> UnitResult<()> {
@@ -150,7 +160,7 @@ impl Unit for Windshield {
         };
         *field = value;
         if is_input {
-            self.refresh_outputs()?;
+            self.check_inputs()?;
         }
         Ok(())
     }
@@ -161,7 +171,7 @@ impl Unit for Windshield {
             vr::N_MODES => Ok(p.n_modes),
             vr::POSITION => Ok(p.position),
             vr::SEED => Ok(p.seed),
-            vr::STEPS => Ok(self.outputs.steps),
+            vr::STEPS => Ok(self.model.as_ref().map_or(0, |m| m.steps().min(i32::MAX as u64) as i32)),
             _ if (vr::MP_POINT + 1..=vr::MP_POINT + MEASURING_POINTS as u32).contains(&vr) => {
                 Ok(p.mp_point[(vr - vr::MP_POINT - 1) as usize])
             }

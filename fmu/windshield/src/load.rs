@@ -4,8 +4,6 @@
 //! (1/M_i)·Σ_k φ_i(k)·F_k (m/s²) followed by one channel of the lever-weighted force Σ_k (s_k/b)·F_k
 //! (N) that the reaction on car j+1's end wall needs; F_k is the outward force on area unit k.
 
-use std::collections::VecDeque;
-
 use dynamics::noise::BandLimitedNoise;
 use serde::{Deserialize, Serialize};
 
@@ -53,6 +51,8 @@ pub struct SampledLoad {
     values: Vec<f64>,
     channels: usize,
     repeat: bool,
+    /// The sample interval when the samples are equally spaced (CFD output usually is).
+    uniform_dt: Option<f64>,
 }
 
 impl SampledLoad {
@@ -104,12 +104,32 @@ impl SampledLoad {
                 }
             }
         }
+        let times = &record.times;
+        let dt = (times[times.len() - 1] - times[0]) / (times.len() - 1) as f64;
+        let uniform = times.iter().enumerate().all(|(i, &t)| (t - (times[0] + i as f64 * dt)).abs() <= 1e-9 * dt);
         Ok(Self {
-            times: record.times.clone(),
+            times: times.clone(),
             values,
             channels: 2 * nc,
             repeat,
+            uniform_dt: uniform.then_some(dt),
         })
+    }
+
+    /// The number of samples at or before tf (a guess from the uniform spacing, corrected).
+    fn locate(&self, tf: f64) -> usize {
+        let n = self.times.len();
+        let Some(dt) = self.uniform_dt else {
+            return self.times.partition_point(|&x| x <= tf);
+        };
+        let mut i = (((tf - self.times[0]) / dt).floor() + 1.0).clamp(0.0, n as f64) as usize;
+        while i < n && self.times[i] <= tf {
+            i += 1;
+        }
+        while i > 0 && self.times[i - 1] > tf {
+            i -= 1;
+        }
+        i
     }
 
     /// First and last sample time, s.
@@ -148,7 +168,7 @@ impl SampledLoad {
             out.iter_mut().zip(row(0)).for_each(|(o, v)| *o += v);
             return;
         }
-        let i = self.times.partition_point(|&x| x <= tf);
+        let i = self.locate(tf);
         let (a, b, ta, tb) = if i >= n {
             if !self.repeat {
                 out.iter_mut().zip(row(n - 1)).for_each(|(o, v)| *o += v);
@@ -164,16 +184,44 @@ impl SampledLoad {
         }
     }
 
+    /// Call `f(time, row)` for every sample strictly between t_a and t_b, in time order.
+    pub fn for_each_sample(&self, t_a: f64, t_b: f64, mut f: impl FnMut(f64, &[f64])) {
+        let nc = self.channels;
+        let mut t = self.next_breakpoint(t_a);
+        let (_, mut offset) = self.fold(t_a);
+        let n = self.times.len();
+        let mut i = self.locate(t - offset).saturating_sub(1);
+        while t < t_b {
+            f(t, &self.values[i * nc..(i + 1) * nc]);
+            i += 1;
+            if i == n {
+                if !self.repeat {
+                    return;
+                }
+                i = 0;
+                offset += self.period();
+            }
+            t = self.times[i] + offset;
+        }
+    }
+
     /// The first sample time strictly after t (∞ past the end of a non-repeating record).
     pub fn next_breakpoint(&self, t: f64) -> f64 {
         let (tf, offset) = self.fold(t);
-        let i = self.times.partition_point(|&x| x <= tf);
-        if i < self.times.len() {
-            self.times[i] + offset
-        } else if self.repeat {
-            self.times[0] + self.period() + offset
-        } else {
-            f64::INFINITY
+        let mut i = self.locate(tf);
+        // Folding rounds: step on until the breakpoint lies strictly after t in unfolded time.
+        loop {
+            let candidate = if i < self.times.len() {
+                self.times[i] + offset
+            } else if let (true, Some(&ti)) = (self.repeat, self.times.get(i - self.times.len())) {
+                ti + self.period() + offset
+            } else {
+                return f64::INFINITY;
+            };
+            if candidate > t {
+                return candidate;
+            }
+            i += 1;
         }
     }
 }
@@ -231,27 +279,32 @@ fn splitmix(mut x: u64) -> u64 {
 pub struct SyntheticLoad {
     t0: f64,
     dt: f64,
+    /// Channels of both sides.
     channels: usize,
-    /// Per side: mean channel values, and channel × process coefficients.
+    /// Mean channel values.
     mean: Vec<f64>,
-    coef: Vec<Vec<f64>>,
+    /// Channel × process coefficients, row-major (each side's channels use that side's processes).
+    coef: Vec<f64>,
     /// Per side: 1 common + SYNTHETIC_BANDS processes.
     noise: Vec<BandLimitedNoise>,
+    /// Grid index of the first sample kept.
     first: u64,
-    buffer: VecDeque<f64>,
+    /// Samples × channels, row-major; `offset` values at the front are already dropped.
+    buffer: Vec<f64>,
+    offset: usize,
 }
+
+const PROCESSES: usize = 1 + SYNTHETIC_BANDS;
 
 impl SyntheticLoad {
     /// Build the generator for the given modal data and surface.
     pub fn new(spec: SyntheticSpec, data: &ModalData, proj: &Projection, surface: Surface) -> Result<Self, String> {
         let nc = proj.channels();
-        let n_proc = 1 + SYNTHETIC_BANDS;
         let intensity = spec.scale * position_factor(spec.position);
         let mut mean = vec![0.0; 2 * nc];
-        let mut coef = vec![vec![0.0; n_proc]; 2 * nc];
-        let mut noise = Vec::new();
+        let mut coef = vec![0.0; 2 * nc * PROCESSES];
         let w = std::f64::consts::FRAC_1_SQRT_2;
-        for (si, _side) in Side::BOTH.iter().enumerate() {
+        for si in 0..2 {
             for (k, p) in data.points.iter().enumerate() {
                 let eta = (p.h / surface.height).clamp(0.0, 1.0);
                 let band = ((eta * SYNTHETIC_BANDS as f64) as usize).min(SYNTHETIC_BANDS - 1);
@@ -261,15 +314,15 @@ impl SyntheticLoad {
                 for (c, row) in proj.rows.iter().enumerate() {
                     let ch = si * nc + c;
                     mean[ch] += row[k] * f_mean;
-                    coef[ch][0] += row[k] * f_fluct * w;
-                    coef[ch][1 + band] += row[k] * f_fluct * w;
+                    coef[ch * PROCESSES] += row[k] * f_fluct * w;
+                    coef[ch * PROCESSES + 1 + band] += row[k] * f_fluct * w;
                 }
             }
-            for r in 0..n_proc {
-                let s = splitmix(splitmix(splitmix(spec.seed) ^ spec.position as u64) ^ (si * n_proc + r) as u64);
-                noise.push(BandLimitedNoise::new(SYNTHETIC_BAND.0, SYNTHETIC_BAND.1, spec.dt, s)?);
-            }
         }
+        let template = BandLimitedNoise::new(SYNTHETIC_BAND.0, SYNTHETIC_BAND.1, spec.dt, spec.seed)?;
+        let noise = (0..2 * PROCESSES)
+            .map(|r| template.fork(splitmix(splitmix(splitmix(spec.seed) ^ spec.position as u64) ^ r as u64)))
+            .collect();
         Ok(Self {
             t0: spec.t0,
             dt: spec.dt,
@@ -278,7 +331,8 @@ impl SyntheticLoad {
             coef,
             noise,
             first: 0,
-            buffer: VecDeque::new(),
+            buffer: Vec::new(),
+            offset: 0,
         })
     }
 
@@ -286,50 +340,79 @@ impl SyntheticLoad {
         ((t - self.t0) / self.dt).floor().max(0.0) as u64
     }
 
+    fn samples(&self) -> u64 {
+        ((self.buffer.len() - self.offset) / self.channels) as u64
+    }
+
     /// Generate samples so that every t ≤ `t_max` can be interpolated.
     pub fn ensure(&mut self, t_max: f64) {
         let need = self.index(t_max) + 2;
-        let nc = self.channels;
-        let half = nc / 2;
-        let n_proc = 1 + SYNTHETIC_BANDS;
-        let mut eta = vec![0.0; self.noise.len()];
-        while self.first + (self.buffer.len() / nc) as u64 <= need {
+        let have = self.first + self.samples();
+        if need < have {
+            return;
+        }
+        let count = (need + 1 - have) as usize;
+        let per_side = self.channels / 2;
+        self.buffer.reserve(count * self.channels);
+        let mut eta = [0.0; 2 * PROCESSES];
+        for _ in 0..count {
             for (e, n) in eta.iter_mut().zip(self.noise.iter_mut()) {
                 *e = n.sample();
             }
-            for ch in 0..nc {
-                let side = ch / half;
-                let x = &eta[side * n_proc..(side + 1) * n_proc];
-                let v = self.mean[ch] + self.coef[ch].iter().zip(x).map(|(a, b)| a * b).sum::<f64>();
-                self.buffer.push_back(v);
+            for (side, x) in eta.chunks_exact(PROCESSES).enumerate() {
+                for ch in side * per_side..(side + 1) * per_side {
+                    let c = &self.coef[ch * PROCESSES..(ch + 1) * PROCESSES];
+                    let mut v = self.mean[ch];
+                    for r in 0..PROCESSES {
+                        v += c[r] * x[r];
+                    }
+                    self.buffer.push(v);
+                }
             }
         }
     }
 
     /// Drop samples no longer needed for times ≥ t.
     pub fn trim(&mut self, t: f64) {
-        let keep_from = self.index(t).saturating_sub(1);
-        while self.first < keep_from && !self.buffer.is_empty() {
-            self.buffer.drain(..self.channels);
-            self.first += 1;
+        let keep_from = self.index(t).saturating_sub(1).min(self.first + self.samples());
+        if keep_from > self.first {
+            self.offset += (keep_from - self.first) as usize * self.channels;
+            self.first = keep_from;
+        }
+        // Compact once the dropped part dominates, so trimming costs O(1) amortised.
+        if self.offset > 1 << 16 && self.offset * 2 > self.buffer.len() {
+            self.buffer.drain(..self.offset);
+            self.offset = 0;
         }
     }
 
     /// Add `scale` × the history at t into `out` (t must be covered by [`SyntheticLoad::ensure`]).
     pub fn add_to(&self, t: f64, scale: f64, out: &mut [f64]) {
         let nc = self.channels;
-        let available = (self.buffer.len() / nc) as u64;
+        let available = self.samples();
         if available < 2 {
             return;
         }
         let x = (t - self.t0) / self.dt;
         let j = (x.floor().max(0.0) as u64).clamp(self.first, self.first + available - 2);
         let u = (x - j as f64).clamp(0.0, 1.0);
-        let a = ((j - self.first) as usize) * nc;
-        for (c, o) in out.iter_mut().enumerate().take(nc) {
-            let va = self.buffer[a + c];
-            let vb = self.buffer[a + nc + c];
-            *o += scale * (va + u * (vb - va));
+        let a = self.offset + (j - self.first) as usize * nc;
+        let (va, vb) = (&self.buffer[a..a + nc], &self.buffer[a + nc..a + 2 * nc]);
+        for ((o, a), b) in out.iter_mut().zip(va).zip(vb) {
+            *o += scale * (a + u * (b - a));
+        }
+    }
+
+    /// Call `f(time, row)` for every sample strictly between t_a and t_b (covered by `ensure`).
+    pub fn for_each_sample(&self, t_a: f64, t_b: f64, mut f: impl FnMut(f64, &[f64])) {
+        let nc = self.channels;
+        let mut t = self.next_breakpoint(t_a);
+        let mut j = ((t - self.t0) / self.dt).round() as u64;
+        while t < t_b && j >= self.first && j + 1 < self.first + self.samples() {
+            let a = self.offset + (j - self.first) as usize * nc;
+            f(t, &self.buffer[a..a + nc]);
+            j += 1;
+            t = self.t0 + j as f64 * self.dt;
         }
     }
 
@@ -416,6 +499,26 @@ mod tests {
         assert_eq!(load.next_breakpoint(0.2), 1.0);
         assert_eq!(load.next_breakpoint(2.2), 3.0);
         assert_eq!(load.next_breakpoint(3.2), 4.0);
+    }
+
+    #[test]
+    fn breakpoints_of_a_repeated_record_always_advance() {
+        let data = default_data();
+        let proj = Projection::new(&data, 1, 0.24);
+        let mut text = String::from("time,a\nside,left\ns_m,0.1\nh_m,1\n");
+        for n in 0..10_000 {
+            text.push_str(&format!("{},{}\n", n as f64 * 5e-5, n % 7));
+        }
+        let rec = PressureRecord::parse(&text, "p.csv").unwrap();
+        let load = SampledLoad::from_record(&rec, &data, &proj, surface(), true, "p.csv").unwrap();
+        let (mut t, mut count) = (0.0, 0);
+        while t < 6.0 {
+            let next = load.next_breakpoint(t);
+            assert!(next > t && next - t < 5.0001e-5, "t = {t}: next {next}");
+            t = next;
+            count += 1;
+        }
+        assert_eq!(count, 120_000);
     }
 
     #[test]

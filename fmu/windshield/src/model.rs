@@ -8,7 +8,7 @@
 use std::path::PathBuf;
 
 use dynamics::dopri::{Dopri5, Ode, Tolerances};
-use dynamics::sdof::{ExactStep, Oscillator};
+use dynamics::sdof::{ExactBank, Oscillator};
 use fmi2_export::{Environment, Log, UnitError, UnitResult};
 use serde::{Deserialize, Serialize};
 
@@ -82,34 +82,13 @@ pub struct Inputs {
     pub p: [[f64; MAX_POINTS]; 2],
 }
 
-/// The outputs.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct Outputs {
-    /// Normal displacement per side and test point, m.
-    pub w: [[f64; MAX_POINTS]; 2],
-    /// Normal velocity per side and test point, m/s.
-    pub v: [[f64; MAX_POINTS]; 2],
-    /// Measuring-point displacements, m.
-    pub mp_w: [f64; MEASURING_POINTS],
-    /// Measuring-point velocities, m/s.
-    pub mp_v: [f64; MEASURING_POINTS],
-    /// Modal coordinates per side, m.
-    pub q: [[f64; MAX_MODES]; 2],
-    /// Force on car j+1's front end, N.
-    pub fy: f64,
-    /// Vertical force on car j+1's front end, N.
-    pub fz: f64,
-    /// Integrator steps so far.
-    pub steps: i32,
-}
-
 /// Which integrator advances the modal equations.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 enum Integrator {
     /// Dormand–Prince on the whole state; `held` are the forcing constants it was run with.
     Rk45 { dopri: Box<Dopri5>, held: Vec<f64> },
     /// Exact discrete solution; a few cached transition matrices per step length.
-    Exact { cache: Vec<(f64, Vec<ExactStep>)> },
+    Exact { cache: Vec<ExactBank> },
 }
 
 /// Largest rk45 step, s (bounds how far ahead the synthetic load is generated).
@@ -445,21 +424,26 @@ impl Model {
         self.t
     }
 
-    /// The forcing constants held over a step: input pressures and base motion, per channel.
-    fn held(&self, u: &Inputs) -> UnitResult<Vec<f64>> {
-        let n = self.n_modes();
-        let nc = n + 1;
-        let mut held = vec![0.0; 2 * nc];
+    /// The first input pressure on a test point the modal data does not have, if any is nonzero.
+    pub fn unused_input(&self, u: &Inputs) -> Option<String> {
         let npts = self.data.points.len();
-        for (si, side) in Side::BOTH.iter().enumerate() {
-            if let Some(k) = u.p[si][npts..].iter().position(|&v| v != 0.0) {
-                return Err(fail(format!(
+        Side::BOTH.iter().enumerate().find_map(|(si, side)| {
+            u.p[si][npts..].iter().position(|&v| v != 0.0).map(|k| {
+                format!(
                     "input {}.p[{}] = {} Pa, but the modal data has only {npts} test points",
                     side.name(),
                     npts + k + 1,
                     u.p[si][npts + k]
-                )));
-            }
+                )
+            })
+        })
+    }
+
+    /// The forcing constants held over a step: input pressures and base motion, per channel.
+    fn held(&self, u: &Inputs) -> Vec<f64> {
+        let nc = self.n_modes() + 1;
+        let mut held = vec![0.0; 2 * nc];
+        for (si, side) in Side::BOTH.iter().enumerate() {
             // F_k = −S_k·p_k (outer-minus-inner pressure pushes inwards).
             let f: Vec<f64> = self.data.points.iter().zip(&u.p[si]).map(|(pt, pk)| -pt.area * pk).collect();
             let out = &mut held[si * nc..(si + 1) * nc];
@@ -471,7 +455,7 @@ impl Model {
                 out[i] += g * (2.0 * o.zeta * o.omega * vb + o.omega * o.omega * ub);
             }
         }
-        Ok(held)
+        held
     }
 
     fn dynamic_pressure(u: &Inputs, p: &Parameters) -> f64 {
@@ -488,7 +472,7 @@ impl Model {
                 )));
             }
         }
-        let held = self.held(u)?;
+        let held = self.held(u);
         let q_dyn = Self::dynamic_pressure(u, p);
         if let Some(s) = &mut self.synthetic {
             s.trim(self.t);
@@ -515,37 +499,49 @@ impl Model {
                 self.steps = dopri.stats().accepted;
             }
             Integrator::Exact { cache } => {
-                let n = self.osc.len();
-                let nc = n + 1;
+                let nc = self.osc.len() + 1;
                 let mut f0 = vec![0.0; 2 * nc];
                 let mut f1 = vec![0.0; 2 * nc];
                 let mut tau = self.t;
                 forcing.loads(tau, &mut f0);
-                while tau < t_end {
-                    let mut next = t_end;
-                    if let Some(s) = forcing.synthetic {
-                        next = next.min(s.next_breakpoint(tau));
+                let (x, osc, steps) = (&mut self.x, &self.osc, &mut self.steps);
+                // One exact step from tau to `to` with the loads f0 → f1 (both linear in between).
+                let mut advance = |tau: &mut f64, to: f64, f0: &mut Vec<f64>, f1: &mut Vec<f64>| {
+                    let h = to - *tau;
+                    if h > 1e-12 * to.abs().max(1.0) {
+                        exact_advance(exact_bank(cache, osc, h), x, f0, f1);
+                        *steps += 1;
                     }
-                    if let Some(f) = forcing.file {
-                        next = next.min(f.next_breakpoint(tau));
-                    }
-                    if t_end - next < 1e-12 * t_end.abs().max(1.0) {
-                        next = t_end;
-                    }
-                    let h = next - tau;
-                    forcing.loads(next, &mut f1);
-                    let steps = exact_steps(cache, &self.osc, h);
-                    for side in 0..2 {
-                        let x = &mut self.x[2 * n * side..2 * n * (side + 1)];
-                        let (ys, vs) = x.split_at_mut(n);
-                        for (i, st) in steps.iter().enumerate() {
-                            st.step(&mut ys[i], &mut vs[i], f0[side * nc + i], f1[side * nc + i]);
+                    std::mem::swap(f0, f1);
+                    *tau = to;
+                };
+                // Walk the samples of the one time-varying source directly; merge breakpoints when both.
+                match (forcing.synthetic, forcing.file) {
+                    (Some(syn), None) => syn.for_each_sample(tau, t_end, |ts, row| {
+                        for ((o, h), r) in f1.iter_mut().zip(&held).zip(row) {
+                            *o = h + q_dyn * r;
                         }
-                    }
-                    std::mem::swap(&mut f0, &mut f1);
-                    tau = next;
-                    self.steps += 1;
+                        advance(&mut tau, ts, &mut f0, &mut f1);
+                    }),
+                    (None, Some(file)) => file.for_each_sample(tau, t_end, |ts, row| {
+                        for ((o, h), r) in f1.iter_mut().zip(&held).zip(row) {
+                            *o = h + r;
+                        }
+                        advance(&mut tau, ts, &mut f0, &mut f1);
+                    }),
+                    (syn, file) => loop {
+                        let next = syn
+                            .map_or(f64::INFINITY, |s| s.next_breakpoint(tau))
+                            .min(file.map_or(f64::INFINITY, |f| f.next_breakpoint(tau)));
+                        if next >= t_end {
+                            break;
+                        }
+                        forcing.loads(next, &mut f1);
+                        advance(&mut tau, next, &mut f0, &mut f1);
+                    },
                 }
+                forcing.loads(t_end, &mut f1);
+                advance(&mut tau, t_end, &mut f0, &mut f1);
             }
         }
         if !self.x.iter().all(|v| v.is_finite()) {
@@ -555,11 +551,44 @@ impl Model {
         Ok(())
     }
 
-    /// Compute the outputs at the current time from the state and the inputs.
-    pub fn outputs(&self, u: &Inputs, p: &Parameters, out: &mut Outputs) -> UnitResult<()> {
+    /// Number of test points per side.
+    pub fn n_points(&self) -> usize {
+        self.data.points.len()
+    }
+
+    /// Modal coordinate y_i (i from 0) of a side (0 left, 1 right), m; 0 beyond n_modes.
+    pub fn q(&self, side: usize, i: usize) -> f64 {
+        let n = self.n_modes();
+        if i < n {
+            self.x[2 * n * side + i]
+        } else {
+            0.0
+        }
+    }
+
+    /// Eq. 23 at test point k (from 0) of a side: (w, ẇ) = Σ_i φ_i(k)·(y_i, ẏ_i); 0 beyond the data.
+    pub fn response(&self, side: usize, k: usize) -> (f64, f64) {
+        let n = self.n_modes();
+        let Some(pt) = self.data.points.get(k) else {
+            return (0.0, 0.0);
+        };
+        let x = &self.x[2 * n * side..2 * n * (side + 1)];
+        let (y, yd) = x.split_at(n);
+        let w = pt.phi.iter().zip(y).map(|(a, b)| a * b).sum();
+        let v = pt.phi.iter().zip(yd).map(|(a, b)| a * b).sum();
+        (w, v)
+    }
+
+    /// Integrator steps so far.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    /// (Fy, Fz): the force the windshield exerts on car j+1's front end at the current time, N.
+    pub fn forces(&self, u: &Inputs, p: &Parameters) -> (f64, f64) {
         let n = self.n_modes();
         let nc = n + 1;
-        let held = self.held(u)?;
+        let held = self.held(u);
         let forcing = Forcing {
             osc: &self.osc,
             held: &held,
@@ -573,16 +602,7 @@ impl Model {
         for (si, side) in Side::BOTH.iter().enumerate() {
             let x = &self.x[2 * n * si..2 * n * (si + 1)];
             let (y, yd) = x.split_at(n);
-            out.q[si] = [0.0; MAX_MODES];
-            out.q[si][..n].copy_from_slice(y);
-            out.w[si] = [0.0; MAX_POINTS];
-            out.v[si] = [0.0; MAX_POINTS];
-            for (k, pt) in self.data.points.iter().enumerate() {
-                // Eq. 23: w(k, t) = Σ_i φ_i(k) y_i(t).
-                out.w[si][k] = pt.phi.iter().zip(y).map(|(a, b)| a * b).sum();
-                out.v[si][k] = pt.phi.iter().zip(yd).map(|(a, b)| a * b).sum();
-            }
-            // Reaction on car j+1's wall: lever share of (aerodynamic force − inertia), along y.
+            // Lever share of (aerodynamic force − inertia) on car j+1's wall; Γ_i = Σ_k φ_i m_k s_k/b.
             let inertia: f64 = self
                 .osc
                 .iter()
@@ -594,30 +614,34 @@ impl Model {
                 .sum();
             fy += side.normal_y() * (loads[si * nc + n] - inertia);
         }
-        out.fy = fy - p.stiffness_y * u.dy - p.damping_y * u.vy;
-        out.fz = -p.stiffness_z * u.dz - p.damping_z * u.vz;
-        for (j, &k) in p.mp_point.iter().enumerate() {
-            let si = j / 6;
-            out.mp_w[j] = out.w[si][(k - 1) as usize];
-            out.mp_v[j] = out.v[si][(k - 1) as usize];
-        }
-        out.steps = self.steps.min(i32::MAX as u64) as i32;
-        Ok(())
+        (
+            fy - p.stiffness_y * u.dy - p.damping_y * u.vy,
+            -p.stiffness_z * u.dz - p.damping_z * u.vz,
+        )
     }
 }
 
-/// The transition matrices for step h, reusing a cached set when h matches to 1e-9 relative.
-fn exact_steps<'a>(cache: &'a mut Vec<(f64, Vec<ExactStep>)>, osc: &[Oscillator], h: f64) -> &'a [ExactStep] {
-    let pos = cache.iter().position(|(hc, _)| (hc - h).abs() <= 1e-9 * h);
-    let idx = match pos {
+/// Advance both sides' modal states exactly over one step with loads per side's channels f0 → f1.
+fn exact_advance(bank: &ExactBank, x: &mut [f64], f0: &[f64], f1: &[f64]) {
+    let n = x.len() / 4;
+    for (side, xs) in x.chunks_exact_mut(2 * n).enumerate() {
+        let (ys, vs) = xs.split_at_mut(n);
+        let ch = side * (n + 1)..side * (n + 1) + n;
+        bank.step(ys, vs, &f0[ch.clone()], &f1[ch]);
+    }
+}
+
+/// The transition coefficients for step h, reusing a cached set when h matches to 1e-9 relative.
+fn exact_bank<'a>(cache: &'a mut Vec<ExactBank>, osc: &[Oscillator], h: f64) -> &'a ExactBank {
+    let idx = match cache.iter().position(|b| (b.h - h).abs() <= 1e-9 * h) {
         Some(i) => i,
         None => {
             if cache.len() >= 8 {
                 cache.remove(0);
             }
-            cache.push((h, osc.iter().map(|&o| ExactStep::new(o, h)).collect()));
+            cache.push(ExactBank::new(osc, h));
             cache.len() - 1
         }
     };
-    &cache[idx].1
+    &cache[idx]
 }
