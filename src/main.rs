@@ -1,4 +1,6 @@
-//! The `railcosim` command line: packaging units now, running co-simulations later.
+//! The `railcosim` command line: run co-simulations, inspect units, package the workspace's units.
+
+mod cli;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -17,6 +19,14 @@ struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
+    /// Run a co-simulation of an SSP system (.ssd, .ssp, or a folder with SystemStructure.ssd) or of a
+    /// single unit (.fmu or unpacked folder).
+    Run(cli::RunArgs),
+    /// Show a unit's variables (causality, variability, type, unit, start, description).
+    Info {
+        /// The unit: a .fmu archive or an unpacked folder.
+        unit: PathBuf,
+    },
     /// Build the workspace's units and write one FMI 2.0 co-simulation archive (.fmu) per unit.
     ///
     /// A unit is every modelDescription/<id>.xml in the workspace root. For each, the description is
@@ -67,6 +77,8 @@ fn main() -> ExitCode {
 
 fn run(cli: Cli) -> Result<(), String> {
     match cli.command {
+        Command::Run(args) => cli::run(&args),
+        Command::Info { unit } => cli::info(&unit),
         Command::Package {
             out,
             units,
@@ -95,7 +107,7 @@ fn run(cli: Cli) -> Result<(), String> {
 }
 
 /// The error and its causes on one line.
-fn error_chain(error: &dyn std::error::Error) -> String {
+pub(crate) fn error_chain(error: &dyn std::error::Error) -> String {
     let mut message = error.to_string();
     let mut source = error.source();
     while let Some(cause) = source {

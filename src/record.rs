@@ -166,13 +166,13 @@ impl<W: Write> Observer for Recorder<W> {
             return Ok(());
         }
         self.line.clear();
-        self.line.push_str(&format!("{t}"));
+        push_number(&mut self.line, t);
         if self.iterations {
             self.line.push_str(&format!(",{}", stats.iterations));
         }
         for c in &self.columns {
-            self.line
-                .push_str(&format!(",{}", coupled.value(c.unit, c.base, c.slot)));
+            self.line.push(',');
+            push_number(&mut self.line, coupled.value(c.unit, c.base, c.slot));
         }
         self.line.push('\n');
         // One write per row: a buffered writer never splits a row across an interruption point that
@@ -189,6 +189,19 @@ impl<W: Write> Observer for Recorder<W> {
         self.out.flush()?;
         Ok(())
     }
+}
+
+/// Appends `x` in the shortest text that reads back to the same number (exponent form for very small
+/// and very large magnitudes).
+pub fn push_number(line: &mut String, x: f64) {
+    use std::fmt::Write as _;
+    let a = x.abs();
+    // Writing to a String cannot fail.
+    let _ = if a != 0.0 && a.is_finite() && !(1e-4..1e15).contains(&a) {
+        write!(line, "{x:e}")
+    } else {
+        write!(line, "{x}")
+    };
 }
 
 fn csv_field(text: &str) -> String {

@@ -1,7 +1,12 @@
 //! Co-simulation benchmarks with exact solutions, through the master and FMUs built with our export
 //! layer (the `oscillator` fixture): two masses coupled by a spring (force/displacement split) and the
 //! double mass–spring–damper of Gomes et al.
-#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic, clippy::needless_range_loop)]
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::needless_range_loop
+)]
 
 mod common;
 

@@ -128,10 +128,12 @@ unsafe extern "C" fn rust_sink(
         Some(c) => c.name.clone(),
         None => text(instance),
     };
+    // Error messages travel with the failing call's `Fmi2Error` (the user sees them there, once);
+    // the log shows them only when asked for (-v).
     let level = match status {
         Status::Ok | Status::Pending => log::Level::Debug,
         Status::Warning => log::Level::Warn,
-        Status::Discard | Status::Error | Status::Fatal => log::Level::Error,
+        Status::Discard | Status::Error | Status::Fatal => log::Level::Info,
     };
     log::log!(target: "fmu", level, "[{name}] {category}: {message}");
     if status >= Status::Warning {

@@ -1,0 +1,197 @@
+//! The command line: `run` and `info`, and one clear `error:` line (never a panic) for bad input.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+mod common;
+
+use std::process::{Command, Output};
+
+use railcosim::system::System;
+
+fn railcosim(args: &[&str]) -> Output {
+    Command::new(common::railcosim_bin()).args(args).output().unwrap()
+}
+
+fn one_error_line(out: &Output) -> String {
+    assert!(!out.status.success(), "expected a failure");
+    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert!(
+        !stderr.contains("panicked") && !stderr.contains("RUST_BACKTRACE"),
+        "{stderr}"
+    );
+    let lines: Vec<&str> = stderr.lines().filter(|l| l.starts_with("error: ")).collect();
+    assert_eq!(lines.len(), 1, "{stderr}");
+    lines[0].to_string()
+}
+
+#[test]
+fn info_shows_the_variable_table() {
+    let out = railcosim(&["info", common::oscillator().1.to_str().unwrap()]);
+    assert!(out.status.success());
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("16 variables"), "{text}");
+    let line = text.lines().find(|l| l.starts_with("F_out ")).unwrap();
+    for word in ["output", "continuous", "Real", "N"] {
+        assert!(line.contains(word), "{line}");
+    }
+    assert!(
+        text.lines()
+            .any(|l| l.starts_with("k ") && l.contains("parameter") && l.contains("N/m")),
+        "{text}"
+    );
+}
+
+#[test]
+fn a_unit_failing_mid_run_stops_the_run_and_keeps_the_rows() {
+    let dir = common::scratch("cli-fail");
+    let folder = &common::oscillator().0;
+    let system = System::builder("failing")
+        .component("a", folder)
+        .component("b", folder)
+        .parameter("a.x0", 1.0)
+        .parameter("b.fail_at", 0.0505)
+        .connect("a.x", "b.x_in")
+        .experiment(0.0, 1.0, 0.01)
+        .build()
+        .unwrap();
+    let ssd = dir.join("failing.ssd");
+    railcosim::ssp::write_ssd(&system, &ssd, None).unwrap();
+    let csv = dir.join("out.csv");
+    let out = railcosim(&["run", ssd.to_str().unwrap(), "-o", csv.to_str().unwrap(), "-q"]);
+    let line = one_error_line(&out);
+    assert!(
+        line.contains("at t = 0.05 s: b: fmi2DoStep returned fmi2Error"),
+        "{line}"
+    );
+    assert!(line.contains("fixture failure requested at t = 0.0505"), "{line}");
+    assert!(line.contains("6 rows kept"), "{line}");
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines.len(), 7, "{text}");
+    assert!(lines[0].starts_with("time [s],a.x [m]"), "{}", lines[0]);
+    assert!(lines[6].starts_with("0.05,"), "{}", lines[6]);
+    assert!(text.ends_with('\n'));
+}
+
+#[test]
+fn bad_systems_give_one_clear_error_line() {
+    let dir = common::scratch("cli-bad");
+    let folder = &common::oscillator().0;
+    let write = |name: &str, system: &System| {
+        let path = dir.join(name);
+        railcosim::ssp::write_ssd(system, &path, None).unwrap();
+        path.to_str().unwrap().to_string()
+    };
+    let base = || System::builder("s").component("a", folder).component("b", folder);
+    let cases = [
+        (
+            write(
+                "unknown.ssd",
+                &base().connect("a.nope", "b.x_in").build().unwrap(),
+            ),
+            "unknown variable \"nope\"",
+        ),
+        (
+            write("causality.ssd", &base().connect("a.x", "b.v").build().unwrap()),
+            "has causality output; a connection ends at an input",
+        ),
+        (
+            write(
+                "twice.ssd",
+                &base()
+                    .connect("a.x", "b.x_in")
+                    .connect("a.v", "b.x_in")
+                    .build()
+                    .unwrap(),
+            ),
+            "is already fed by \"a.x\"",
+        ),
+        (
+            write(
+                "type.ssd",
+                &base().connect("a.linear_inputs", "b.x_in").build().unwrap(),
+            ),
+            "type mismatch",
+        ),
+        (
+            write("param.ssd", &base().parameter("a.x", 1.0).build().unwrap()),
+            "cannot be given a start value",
+        ),
+    ];
+    for (path, expected) in &cases {
+        let line = one_error_line(&railcosim(&[
+            "run",
+            path,
+            "-o",
+            dir.join("x.csv").to_str().unwrap(),
+        ]));
+        assert!(line.contains(expected), "{line}");
+        assert!(line.contains(path.as_str()), "the error names the file: {line}");
+    }
+    let malformed = dir.join("malformed.ssd");
+    std::fs::write(&malformed, "<ssd:SystemStructureDescription version=\"1.0\" name=\"s\">\n<ssd:System name=\"s\">\n</ssd:Elements>").unwrap();
+    let line = one_error_line(&railcosim(&["run", malformed.to_str().unwrap()]));
+    assert!(
+        line.contains("malformed XML") && line.contains("line 3"),
+        "{line}"
+    );
+    let line = one_error_line(&railcosim(&["info", dir.join("missing.fmu").to_str().unwrap()]));
+    assert!(line.contains("missing.fmu: cannot open"), "{line}");
+    let line = one_error_line(&railcosim(&[
+        "run",
+        cases[0].0.as_str(),
+        "--algorithm",
+        "iterative",
+        "--stop",
+        "-1",
+    ]));
+    assert!(!line.is_empty());
+}
+
+#[test]
+fn run_records_selected_variables_every_nth_step_with_iterations() {
+    let dir = common::scratch("cli-run");
+    let folder = &common::oscillator().0;
+    let system = System::builder("pair")
+        .component("left", folder)
+        .component("right", folder)
+        .parameter("left.x0", 1.0)
+        .parameter("right.kc", 10.0)
+        .connect("right.F_out", "left.F_in")
+        .connect("left.x", "right.x_in")
+        .experiment(0.0, 0.1, 0.01)
+        .build()
+        .unwrap();
+    let ssd = dir.join("pair.ssd");
+    railcosim::ssp::write_ssd(&system, &ssd, None).unwrap();
+    let csv = dir.join("pair.csv");
+    let out = railcosim(&[
+        "run",
+        ssd.to_str().unwrap(),
+        "--algorithm",
+        "iterative",
+        "--aitken",
+        "--record",
+        "left.x*",
+        "--record",
+        "*.F_out",
+        "--every",
+        "3",
+        "--record-iterations",
+        "-o",
+        csv.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let summary = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        summary.contains("10 steps of 0.01 s with iterative") && summary.contains("iterations per step"),
+        "{summary}"
+    );
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(
+        lines[0],
+        "time [s],iterations,left.x0 [m],left.x_in [m],left.x [m],left.F_out [N],right.F_out [N]"
+    );
+    let times: Vec<&str> = lines[1..].iter().map(|l| l.split(',').next().unwrap()).collect();
+    assert_eq!(times, ["0", "0.03", "0.06", "0.09", "0.1"]);
+}
