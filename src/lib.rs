@@ -5,5 +5,6 @@ pub mod fmi2;
 pub mod logging;
 pub mod package;
 pub mod record;
+pub mod report;
 pub mod ssp;
 pub mod system;

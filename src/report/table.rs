@@ -1,0 +1,114 @@
+//! A results CSV read back as columns: `time` plus `component.variable [unit]` headers.
+
+use std::path::Path;
+
+/// One recorded variable.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Series {
+    /// `component.variable`.
+    pub name: String,
+    /// Unit from the header, if any.
+    pub unit: Option<String>,
+    /// One value per recorded row.
+    pub values: Vec<f64>,
+}
+
+/// A whole results file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ResultTable {
+    /// The time column, s.
+    pub time: Vec<f64>,
+    /// The other columns in file order.
+    pub series: Vec<Series>,
+}
+
+/// Why a results file could not be read.
+#[derive(Debug, thiserror::Error)]
+#[error("{file}: {message}")]
+pub struct TableError {
+    /// The file.
+    pub file: String,
+    /// What is wrong, with the line where it applies.
+    pub message: String,
+}
+
+/// Split `name [unit]` into its parts.
+fn split_header(h: &str) -> (String, Option<String>) {
+    match (h.rfind(" ["), h.ends_with(']')) {
+        (Some(i), true) => (h[..i].to_string(), Some(h[i + 2..h.len() - 1].to_string())),
+        _ => (h.to_string(), None),
+    }
+}
+
+impl ResultTable {
+    /// Read a results CSV.
+    pub fn read(path: &Path) -> Result<ResultTable, TableError> {
+        let file = path.display().to_string();
+        let err = |message: String| TableError { file: file.clone(), message };
+        let mut rdr = csv::ReaderBuilder::new().trim(csv::Trim::All).from_path(path).map_err(|e| err(e.to_string()))?;
+        let header = rdr.headers().map_err(|e| err(e.to_string()))?.clone();
+        if header.get(0).map(|h| split_header(h).0) != Some("time".into()) {
+            return Err(err("the first column must be 'time'".into()));
+        }
+        let mut series: Vec<Series> = header
+            .iter()
+            .skip(1)
+            .map(|h| {
+                let (name, unit) = split_header(h);
+                Series { name, unit, values: Vec::new() }
+            })
+            .collect();
+        let mut time = Vec::new();
+        for rec in rdr.records() {
+            let rec = rec.map_err(|e| err(e.to_string()))?;
+            let line = rec.position().map_or(0, |p| p.line());
+            let value = |c: &str| c.parse::<f64>().map_err(|_| err(format!("line {line}: '{c}' is not a number")));
+            time.push(value(rec.get(0).unwrap_or(""))?);
+            for (s, c) in series.iter_mut().zip(rec.iter().skip(1)) {
+                s.values.push(value(c)?);
+            }
+        }
+        Ok(ResultTable { time, series })
+    }
+
+    /// The column called `name`.
+    pub fn get(&self, name: &str) -> Option<&Series> {
+        self.series.iter().find(|s| s.name == name)
+    }
+}
+
+/// Root mean square.
+pub fn rms(x: &[f64]) -> f64 {
+    if x.is_empty() {
+        return 0.0;
+    }
+    (x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64).sqrt()
+}
+
+/// Largest absolute value.
+pub fn peak(x: &[f64]) -> f64 {
+    x.iter().fold(0.0, |m: f64, v| m.max(v.abs()))
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+    use super::*;
+
+    #[test]
+    fn reads_names_units_and_values() {
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("r.csv");
+        std::fs::write(&p, "time [s],ws1.mp[6].w [m],ws1.steps\n0,0.5,1\n0.001,-1.5,2\n").unwrap();
+        let t = ResultTable::read(&p).unwrap();
+        assert_eq!(t.time, [0.0, 0.001]);
+        let s = t.get("ws1.mp[6].w").unwrap();
+        assert_eq!(s.unit.as_deref(), Some("m"));
+        assert_eq!(s.values, [0.5, -1.5]);
+        assert_eq!(t.get("ws1.steps").unwrap().unit, None);
+        assert_eq!(peak(&s.values), 1.5);
+        assert!((rms(&s.values) - (1.25f64).sqrt()).abs() < 1e-15);
+        std::fs::write(&p, "time,a\n0,x\n").unwrap();
+        assert!(ResultTable::read(&p).unwrap_err().to_string().contains("line 2"));
+    }
+}
