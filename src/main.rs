@@ -27,6 +27,20 @@ enum Command {
         /// The unit: a .fmu archive or an unpacked folder.
         unit: PathBuf,
     },
+    /// The main job: package the windshield unit, run the seed 000 case (two gangways, 6 modes,
+    /// 12 measuring points, 6 s at 400 km/h) through the master, and write results, a summary and
+    /// plots.
+    Demo {
+        /// Folder for results/, summary.md and the SVG plots.
+        #[arg(long, value_name = "DIR", default_value = "results")]
+        out: PathBuf,
+        /// Simulated time, s.
+        #[arg(long, default_value_t = 6.0)]
+        stop: f64,
+        /// Communication step, s.
+        #[arg(long, default_value_t = 1e-3)]
+        step: f64,
+    },
     /// Build the workspace's units and write one FMI 2.0 co-simulation archive (.fmu) per unit.
     ///
     /// A unit is every modelDescription/<id>.xml in the workspace root. For each, the description is
@@ -79,6 +93,21 @@ fn run(cli: Cli) -> Result<(), String> {
     match cli.command {
         Command::Run(args) => cli::run(&args),
         Command::Info { unit } => cli::info(&unit),
+        Command::Demo { out, stop, step } => {
+            let options = railcosim::demo::DemoOptions {
+                out,
+                stop,
+                step,
+                ..railcosim::demo::DemoOptions::default()
+            };
+            let report = railcosim::demo::windshield_seed(&options)?;
+            let summary = std::fs::read_to_string(&report.summary).map_err(|e| format!("{}: {e}", report.summary.display()))?;
+            println!("{summary}");
+            for p in &report.plots {
+                println!("plot: {}", p.display());
+            }
+            Ok(())
+        }
         Command::Package {
             out,
             units,

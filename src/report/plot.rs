@@ -21,7 +21,7 @@ pub fn lines(path: &Path, title: &str, x_label: &str, y_label: &str, lines: &[Li
     let (x0, x1) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
     let ys = lines.iter().flat_map(|l| l.y.iter().map(|v| v * scale).filter(finite));
     let (mut y0, mut y1) = ys.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
-    if !(x0 < x1) || !y0.is_finite() {
+    if x0.partial_cmp(&x1) != Some(std::cmp::Ordering::Less) || !y0.is_finite() {
         return Err(format!("{}: nothing to plot", path.display()));
     }
     if y0 == y1 {

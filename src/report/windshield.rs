@@ -18,8 +18,9 @@ pub struct PointStats {
     pub rms_w: f64,
     /// RMS of the normal velocity, m/s.
     pub rms_v: f64,
-    /// Share of mode 1 in the RMS displacement, RMS(φ₁q₁)/RMS(w), from a least-squares fit of the
-    /// recorded w on the recorded modal coordinates (w = Σ φ_i q_i holds exactly).
+    /// Share of mode 1 in the displacement variance, cov(φ₁q₁, w)/var(w) (the shares of all modes add
+    /// up to 1), with φ from a least-squares fit of the recorded w on the recorded modal coordinates
+    /// (w = Σ φ_i q_i holds exactly).
     pub mode1_share: Option<f64>,
 }
 
@@ -44,9 +45,9 @@ fn mode1_share(table: &ResultTable, component: &str, side: &str, w: &[f64]) -> O
     }
     let a = DMatrix::from_fn(w.len(), q.len(), |r, c| q[c][r]);
     let phi = a.clone().svd(true, true).solve(&DVector::from_column_slice(w), 1e-14).ok()?;
-    let c1: Vec<f64> = q[0].iter().map(|v| v * phi[0]).collect();
-    let total = rms(w);
-    (total > 0.0).then(|| rms(&c1) / total)
+    let var: f64 = w.iter().map(|v| v * v).sum();
+    let cov: f64 = q[0].iter().zip(w).map(|(q1, w)| phi[0] * q1 * w).sum();
+    (var > 0.0).then(|| cov / var)
 }
 
 impl WindshieldStats {
@@ -125,7 +126,7 @@ pub fn markdown(stats: &[WindshieldStats]) -> String {
         if !shares.is_empty() {
             let _ = writeln!(
                 s,
-                "- {}: mode 1 carries {} of the RMS displacement at points 6 and 10 (seed: mode 1 dominates).",
+                "- {}: mode 1 carries {} of the displacement variance at points 6 and 10 (seed: mode 1 dominates).",
                 w.component,
                 shares.iter().map(|v| format!("{:.0} %", 100.0 * v)).collect::<Vec<_>>().join(" and ")
             );
@@ -151,7 +152,7 @@ mod tests {
 
     #[test]
     fn mode_share_is_recovered_from_the_records() {
-        // w = 2·q1 + 0.5·q2 with uncorrelated q1, q2 of unit RMS: share = 2/√(4 + 0.25).
+        // w = 2·q1 + 0.5·q2 with uncorrelated q1, q2 of unit RMS: variance share 4/(4 + 0.25).
         let n = 2000;
         let t: Vec<f64> = (0..n).map(|i| i as f64 * 1e-3).collect();
         let q1: Vec<f64> = t.iter().map(|t| (2.0 * std::f64::consts::PI * 12.0 * t).sin() * 2f64.sqrt()).collect();
@@ -168,7 +169,7 @@ mod tests {
         let table = ResultTable { time: t, series };
         let stats = WindshieldStats::from_table(&table, "ws").unwrap();
         let share = stats.points[2].mode1_share.unwrap();
-        assert!((share - 2.0 / 4.25f64.sqrt()).abs() < 1e-3, "{share}");
+        assert!((share - 4.0 / 4.25).abs() < 1e-3, "{share}");
         assert!(stats.points[7].mode1_share.is_none(), "no right-side coordinates recorded");
         assert_eq!(stats.ranking()[0], 12);
     }
