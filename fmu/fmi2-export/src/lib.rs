@@ -3,6 +3,7 @@
 //! A unit crate (`crate-type = ["cdylib", "rlib"]`) implements [`Unit`] for its model type and
 //! invokes [`export_fmu!`] once; [`model_description_xml`] gives the matching modelDescription.xml.
 
+pub mod conformance;
 pub mod description;
 pub mod glue;
 pub mod unit;
