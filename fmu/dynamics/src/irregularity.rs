@@ -1,0 +1,336 @@
+//! Random track irregularity from the German high-speed spectra (Guo, Xia, De Roeck & Liu, Comput.
+//! Struct. 2012; physics.md §2), sampled by the spectral representation
+//! r(x) = Σ_k √(2 S(Ω_k) ΔΩ) cos(Ω_k x + φ_k), φ_k uniform in [0, 2π), seeded.
+//!
+//! Ω in rad/m, S one-sided in m²/(rad/m) (variance = ∫ S dΩ over the band). The lines Ω_k = k·ΔΩ,
+//! ΔΩ = 2π/L_p, are evaluated on a periodic grid of 2^m points by one FFT per component (with the
+//! exact first and second derivatives along x); between grid points r and r' are cubic-Hermite
+//! interpolated, r'' linearly. The profile repeats after L_p.
+//!
+//! Cross-level convention (Zhai, *Vehicle–Track Coupled Dynamics*, ch. 2): S_c, with its b⁻², is the
+//! spectrum of the cross-level **angle** θ_c (rad); the rail heights are z_L,R = z_v ± b·θ_c, so the
+//! height difference between the rails is 2b·θ_c. Gauge g is the deviation of the rail distance:
+//! y_L,R = y_a ± g/2 (left rail at +y).
+
+use std::f64::consts::PI;
+
+use rand::{Rng, SeedableRng};
+use rand_xoshiro::Xoshiro256PlusPlus;
+use serde::{Deserialize, Serialize};
+
+use crate::wind::fft;
+
+/// The four irregularity components.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Component {
+    /// Vertical profile z_v (mean of the two rails), m.
+    Vertical,
+    /// Alignment y_a (mean of the two rails), m.
+    Alignment,
+    /// Cross-level angle θ_c, rad (left rail up positive).
+    CrossLevel,
+    /// Gauge deviation g, m.
+    Gauge,
+}
+
+impl Component {
+    /// All four in storage order.
+    pub const ALL: [Component; 4] = [
+        Component::Vertical,
+        Component::Alignment,
+        Component::CrossLevel,
+        Component::Gauge,
+    ];
+}
+
+/// The German spectra's constants (physics.md §2).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct GermanSpectrum {
+    /// A_v, m·rad.
+    pub a_v: f64,
+    /// A_a, m·rad.
+    pub a_a: f64,
+    /// A_g, m·rad.
+    pub a_g: f64,
+    /// Ω_c, rad/m.
+    pub omega_c: f64,
+    /// Ω_r, rad/m.
+    pub omega_r: f64,
+    /// Ω_s, rad/m.
+    pub omega_s: f64,
+    /// b, m (half distance of the contact points in the cross-level spectrum).
+    pub b: f64,
+}
+
+impl GermanSpectrum {
+    /// Low interference (the seed's choice, §3.3).
+    pub fn low() -> Self {
+        Self {
+            a_v: 4.032e-7,
+            a_a: 2.119e-7,
+            a_g: 5.32e-8,
+            omega_c: 0.8246,
+            omega_r: 0.0206,
+            omega_s: 0.4380,
+            b: 0.75,
+        }
+    }
+
+    /// High interference.
+    pub fn high() -> Self {
+        Self {
+            a_v: 1.080e-6,
+            a_a: 6.125e-7,
+            a_g: 1.032e-7,
+            ..Self::low()
+        }
+    }
+
+    /// One-sided PSD S(Ω) of `c` at Ω (rad/m): m²/(rad/m), cross-level rad²/(rad/m).
+    pub fn psd(&self, c: Component, w: f64) -> f64 {
+        let w2 = w * w;
+        let (wc2, wr2, ws2) = (self.omega_c.powi(2), self.omega_r.powi(2), self.omega_s.powi(2));
+        let base = wc2 / ((w2 + wr2) * (w2 + wc2));
+        match c {
+            // S_v = A_v Ω_c² / ((Ω²+Ω_r²)(Ω²+Ω_c²))
+            Component::Vertical => self.a_v * base,
+            // S_a = A_a Ω_c² / ((Ω²+Ω_r²)(Ω²+Ω_c²))
+            Component::Alignment => self.a_a * base,
+            // S_c = (A_v/b²) Ω_c² Ω² / ((Ω²+Ω_r²)(Ω²+Ω_c²)(Ω²+Ω_s²))
+            Component::CrossLevel => self.a_v / (self.b * self.b) * base * w2 / (w2 + ws2),
+            // S_g = A_g Ω_c² Ω² / ((Ω²+Ω_r²)(Ω²+Ω_c²)(Ω²+Ω_s²))
+            Component::Gauge => self.a_g * base * w2 / (w2 + ws2),
+        }
+    }
+}
+
+/// How a profile is generated.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ProfileSpec {
+    /// The spectra.
+    pub spectrum: GermanSpectrum,
+    /// Shortest wavelength, m (default 1).
+    pub lambda_min: f64,
+    /// Longest wavelength, m (default 120).
+    pub lambda_max: f64,
+    /// Grid spacing, m (default 0.05).
+    pub dx: f64,
+    /// log2 of the grid points (default 15: period 2^15·0.05 = 1638.4 m).
+    pub log2_points: u32,
+    /// Seed.
+    pub seed: u64,
+}
+
+impl ProfileSpec {
+    /// Defaults: wavelengths 1–120 m, 0.05 m grid, period 1638.4 m.
+    pub fn with_defaults(spectrum: GermanSpectrum, seed: u64) -> Self {
+        Self {
+            spectrum,
+            lambda_min: 1.0,
+            lambda_max: 120.0,
+            dx: 0.05,
+            log2_points: 15,
+            seed,
+        }
+    }
+
+    /// Period L_p of the profile, m.
+    pub fn period(&self) -> f64 {
+        self.dx * (1u64 << self.log2_points) as f64
+    }
+}
+
+/// One sample of the rail geometry at a point x.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Sample {
+    /// Values of (z_v, y_a, θ_c, g).
+    pub r: [f64; 4],
+    /// d/dx.
+    pub d1: [f64; 4],
+    /// d²/dx².
+    pub d2: [f64; 4],
+}
+
+impl Sample {
+    /// Rail heights (left, right) z_v ± b·θ_c, m.
+    pub fn rail_heights(&self, b: f64) -> (f64, f64) {
+        (self.r[0] + b * self.r[2], self.r[0] - b * self.r[2])
+    }
+
+    /// Rail lateral positions (left, right) y_a ± g/2, m.
+    pub fn rail_lateral(&self) -> (f64, f64) {
+        (self.r[1] + 0.5 * self.r[3], self.r[1] - 0.5 * self.r[3])
+    }
+}
+
+/// A generated periodic profile of the four components with their derivatives.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Profile {
+    spec: ProfileSpec,
+    n: usize,
+    /// Per component: values, first and second derivatives on the grid.
+    data: Vec<[Vec<f64>; 3]>,
+}
+
+impl Profile {
+    /// Generate all four components.
+    pub fn generate(spec: &ProfileSpec) -> Result<Self, String> {
+        if !(spec.dx > 0.0 && spec.dx.is_finite()) {
+            return Err(format!("irregularity: grid spacing must be > 0, got {}", spec.dx));
+        }
+        if !(spec.lambda_min > 0.0 && spec.lambda_max > spec.lambda_min && spec.lambda_max.is_finite()) {
+            return Err(format!(
+                "irregularity: need 0 < lambda_min < lambda_max, got {} and {} m",
+                spec.lambda_min, spec.lambda_max
+            ));
+        }
+        if !(4..=22).contains(&spec.log2_points) {
+            return Err(format!(
+                "irregularity: log2_points must be 4 … 22, got {}",
+                spec.log2_points
+            ));
+        }
+        if spec.lambda_min < 2.0 * spec.dx {
+            return Err(format!(
+                "irregularity: lambda_min {} m is shorter than two grid spacings ({} m)",
+                spec.lambda_min, spec.dx
+            ));
+        }
+        if spec.lambda_max > spec.period() {
+            return Err(format!(
+                "irregularity: lambda_max {} m exceeds the profile period {} m",
+                spec.lambda_max,
+                spec.period()
+            ));
+        }
+        let n = 1usize << spec.log2_points;
+        let d_omega = 2.0 * PI / spec.period();
+        let (w_lo, w_hi) = (2.0 * PI / spec.lambda_max, 2.0 * PI / spec.lambda_min);
+        let mut data = Vec::with_capacity(4);
+        for (ci, &c) in Component::ALL.iter().enumerate() {
+            let mut rng = Xoshiro256PlusPlus::seed_from_u64(
+                spec.seed
+                    .wrapping_mul(0x9E37_79B9_7F4A_7C15)
+                    .wrapping_add((ci as u64 + 1).wrapping_mul(0xD1B5_4A32_D192_ED03)),
+            );
+            // c_k = √(2 S(Ω_k) ΔΩ) e^{iφ_k} on the lines inside the band.
+            let mut coef = vec![(0.0f64, 0.0f64); n];
+            for (k, ck) in coef.iter_mut().enumerate().take(n / 2).skip(1) {
+                let phi = rng.gen::<f64>() * 2.0 * PI;
+                let w = k as f64 * d_omega;
+                if w < w_lo || w > w_hi {
+                    continue;
+                }
+                let a = (2.0 * spec.spectrum.psd(c, w) * d_omega).sqrt();
+                *ck = (a * phi.cos(), a * phi.sin());
+            }
+            let mut out: [Vec<f64>; 3] = [Vec::new(), Vec::new(), Vec::new()];
+            for (order, o) in out.iter_mut().enumerate() {
+                // (iΩ)^order c_k, then Re Σ_k c_k e^{+i2πkp/N} by conjugate–FFT.
+                let mut buf: Vec<(f64, f64)> = coef
+                    .iter()
+                    .enumerate()
+                    .map(|(k, &(re, im))| {
+                        let w = k as f64 * d_omega;
+                        let z = match order {
+                            0 => (re, im),
+                            1 => (-w * im, w * re),
+                            _ => (-w * w * re, -w * w * im),
+                        };
+                        (z.0, -z.1)
+                    })
+                    .collect();
+                fft(&mut buf);
+                *o = buf.iter().map(|b| b.0).collect();
+            }
+            data.push(out);
+        }
+        Ok(Self { spec: *spec, n, data })
+    }
+
+    /// The spec it was generated from.
+    pub fn spec(&self) -> &ProfileSpec {
+        &self.spec
+    }
+
+    /// Grid values of one component (period `spec().period()`, spacing `spec().dx`).
+    pub fn grid(&self, c: Component) -> &[f64] {
+        let i = Component::ALL.iter().position(|&x| x == c).unwrap_or(0);
+        &self.data[i][0]
+    }
+
+    /// The four components and their x-derivatives at x (periodic).
+    pub fn sample(&self, x: f64) -> Sample {
+        let h = self.spec.dx;
+        let s = (x / h).rem_euclid(self.n as f64);
+        let p = (s.floor() as usize).min(self.n - 1);
+        let q = (p + 1) % self.n;
+        let t = s - p as f64;
+        // Cubic Hermite basis on [0, 1] and its derivative.
+        let (t2, t3) = (t * t, t * t * t);
+        let (h00, h10, h01, h11) = (
+            2.0 * t3 - 3.0 * t2 + 1.0,
+            t3 - 2.0 * t2 + t,
+            -2.0 * t3 + 3.0 * t2,
+            t3 - t2,
+        );
+        let (d00, d10, d01, d11) = (
+            6.0 * t2 - 6.0 * t,
+            3.0 * t2 - 4.0 * t + 1.0,
+            -6.0 * t2 + 6.0 * t,
+            3.0 * t2 - 2.0 * t,
+        );
+        let mut out = Sample::default();
+        for (i, comp) in self.data.iter().enumerate() {
+            let [r, r1, r2] = comp;
+            out.r[i] = h00 * r[p] + h10 * h * r1[p] + h01 * r[q] + h11 * h * r1[q];
+            out.d1[i] = (d00 * r[p] + d01 * r[q]) / h + d10 * r1[p] + d11 * r1[q];
+            out.d2[i] = (1.0 - t) * r2[p] + t * r2[q];
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::panic)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn variance_equals_the_integral_of_the_spectrum_over_the_band() {
+        let spec = ProfileSpec::with_defaults(GermanSpectrum::low(), 7);
+        let p = Profile::generate(&spec).unwrap_or_else(|e| panic!("{e}"));
+        let d_omega = 2.0 * PI / spec.period();
+        for c in Component::ALL {
+            let g = p.grid(c);
+            let var = g.iter().map(|v| v * v).sum::<f64>() / g.len() as f64;
+            let mut target = 0.0;
+            let mut k = 1;
+            while (k as f64) * d_omega <= 2.0 * PI / spec.lambda_min {
+                let w = k as f64 * d_omega;
+                if w >= 2.0 * PI / spec.lambda_max {
+                    target += spec.spectrum.psd(c, w) * d_omega;
+                }
+                k += 1;
+            }
+            assert!((var / target - 1.0).abs() < 1e-9, "{c:?}: {var} vs {target}");
+        }
+    }
+
+    #[test]
+    fn interpolated_derivative_matches_finite_differences() {
+        let spec = ProfileSpec::with_defaults(GermanSpectrum::high(), 3);
+        let p = Profile::generate(&spec).unwrap_or_else(|e| panic!("{e}"));
+        let x = 123.4567;
+        let e = 1e-4;
+        let (a, b, m) = (p.sample(x - e), p.sample(x + e), p.sample(x));
+        for i in 0..4 {
+            let fd = (b.r[i] - a.r[i]) / (2.0 * e);
+            assert!(
+                (fd - m.d1[i]).abs() <= 1e-3 * m.d1[i].abs().max(1e-6),
+                "{i}: {fd} vs {}",
+                m.d1[i]
+            );
+        }
+    }
+}

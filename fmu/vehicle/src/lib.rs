@@ -1,0 +1,261 @@
+//! The vehicle unit: a CRH2-type high-speed train of up to 16 cars (27 DOF each) with linear
+//! primary/secondary suspensions, displacement-compatible wheel–rail interaction, German track
+//! irregularity, crosswind (steady + buffeting, seed 001 eq. 6) and the running safety indices of
+//! seed 001 eqs. 7–10, as an FMI 2.0 co-simulation unit.
+
+pub mod car;
+pub mod data;
+pub mod model;
+pub mod variables;
+
+use fmi2_export::unit::no_variable;
+use fmi2_export::{Environment, Log, ModelInfo, Unit, UnitError, UnitResult, ValueReference};
+use serde::{Deserialize, Serialize};
+
+use model::{Inputs, Model, Outputs, Parameters};
+use variables::{vr, MAX_CARS, MAX_GANGWAYS, MAX_WHEELSETS};
+
+/// The unit: parameters, inputs and (after initialisation) the model.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Vehicle {
+    /// Parameters as set.
+    pub params: Parameters,
+    /// Inputs as last set.
+    pub inputs: Inputs,
+    model: Option<Box<Model>>,
+}
+
+/// 0-based index if `vr` lies in `base + 1 … base + count`.
+fn indexed(vr: ValueReference, base: u32, count: usize) -> Option<usize> {
+    (vr > base && vr <= base + count as u32).then(|| (vr - base - 1) as usize)
+}
+
+impl Vehicle {
+    /// A unit with the given parameters and default inputs (plain-Rust use).
+    pub fn with_params(params: Parameters) -> Self {
+        Self {
+            params,
+            ..Self::default()
+        }
+    }
+
+    /// The initialised model, if `initialize` succeeded.
+    pub fn model(&self) -> Option<&Model> {
+        self.model.as_deref()
+    }
+
+    /// The initialised model, mutable.
+    pub fn model_mut(&mut self) -> Option<&mut Model> {
+        self.model.as_deref_mut()
+    }
+
+    /// Build the model from the parameters (plain-Rust use).
+    pub fn init(&mut self, env: &Environment, log: &dyn Log) -> UnitResult<()> {
+        self.model = Some(Box::new(Model::new(&self.params, env, log)?));
+        Ok(())
+    }
+
+    /// Advance to `t_end`, logging wheel-unloading warnings.
+    pub fn advance(&mut self, t_end: f64, log: &dyn Log) -> UnitResult<()> {
+        let Some(m) = self.model.as_mut() else {
+            return Err(UnitError::new("do_step before initialisation"));
+        };
+        m.step(t_end, &self.inputs, self.params.dt_max)?;
+        for e in m.take_events() {
+            log.warning(&format!("vehicle: {e}"));
+        }
+        Ok(())
+    }
+
+    fn outputs(&self) -> Option<&Outputs> {
+        self.model.as_ref().map(|m| m.outputs())
+    }
+
+    fn input_field(&mut self, vr: ValueReference) -> Option<&mut f64> {
+        for c in 0..8u32 {
+            if let Some(k) = indexed(vr, vr::TRACK + 100 * c, MAX_WHEELSETS) {
+                return Some(&mut self.inputs.track[k][c as usize]);
+            }
+        }
+        for c in 0..2u32 {
+            if let Some(j) = indexed(vr, vr::GANGWAY_F + 100 * c, MAX_GANGWAYS) {
+                return Some(&mut self.inputs.gangway[j][c as usize]);
+            }
+        }
+        None
+    }
+}
+
+impl Unit for Vehicle {
+    fn model_info() -> ModelInfo {
+        variables::model_info()
+    }
+
+    fn new(_env: &Environment, _log: &dyn Log) -> UnitResult<Self> {
+        Ok(Self::default())
+    }
+
+    fn initialize(&mut self, env: &Environment, log: &dyn Log) -> UnitResult<()> {
+        self.init(env, log)?;
+        if let Some(m) = &self.model {
+            log.info(&format!(
+                "vehicle: {} cars '{}', {} free DOF, irregularity {}, wind {} m/s",
+                self.params.n_cars,
+                self.params.formation,
+                m.n_dof(),
+                self.params.irregularity,
+                self.params.wind_speed
+            ));
+        }
+        Ok(())
+    }
+
+    fn do_step(&mut self, current_time: f64, step_size: f64, log: &dyn Log) -> UnitResult<()> {
+        self.advance(current_time + step_size, log)
+    }
+
+    fn get_real(&self, vr: ValueReference) -> UnitResult<f64> {
+        if let Some(v) = self.params.real(vr) {
+            return Ok(v);
+        }
+        for c in 0..8u32 {
+            if let Some(k) = indexed(vr, vr::TRACK + 100 * c, MAX_WHEELSETS) {
+                return Ok(self.inputs.track[k][c as usize]);
+            }
+        }
+        for c in 0..2u32 {
+            if let Some(j) = indexed(vr, vr::GANGWAY_F + 100 * c, MAX_GANGWAYS) {
+                return Ok(self.inputs.gangway[j][c as usize]);
+            }
+        }
+        if vr == vr::TRAIN_SPEED {
+            return Ok(self.params.speed);
+        }
+        let o = self.outputs();
+        for c in 0..8u32 {
+            if let Some(k) = indexed(vr, vr::WHEEL + 100 * c, MAX_WHEELSETS) {
+                let w = o.and_then(|o| o.wheel.get(k));
+                return Ok(match (w, c) {
+                    (None, 0) => model::PARKED_X,
+                    (None, _) => 0.0,
+                    (Some(w), 0) => w.x,
+                    (Some(w), 1..=3) => w.on_track[c as usize - 1],
+                    (Some(w), 4 | 5) => w.q[c as usize - 4],
+                    (Some(w), _) => w.p[c as usize - 6],
+                });
+            }
+        }
+        for c in 0..4u32 {
+            if let Some(j) = indexed(vr, vr::GANGWAY + 100 * c, MAX_GANGWAYS) {
+                return Ok(o.and_then(|o| o.gangway.get(j)).map_or(0.0, |g| g[c as usize]));
+            }
+        }
+        for c in 0..6u32 {
+            if let Some(i) = indexed(vr, vr::CAR + 100 * c, MAX_CARS) {
+                return Ok(match c {
+                    0 | 1 => o.and_then(|o| o.accel.get(i)).map_or(0.0, |a| a[c as usize]),
+                    _ => o.and_then(|o| o.safety.get(i)).map_or(0.0, |s| match c {
+                        2 => s.q_max,
+                        3 => s.derailment_max,
+                        4 => s.offload_max,
+                        _ => s.overturning_max,
+                    }),
+                });
+            }
+        }
+        Err(no_variable("Real", vr))
+    }
+
+    fn set_real(&mut self, vr: ValueReference, value: f64) -> UnitResult<()> {
+        if let Some(f) = self.params.real_mut(vr) {
+            *f = value;
+            return Ok(());
+        }
+        if !value.is_finite() {
+            return Err(UnitError::new(format!(
+                "input with value reference {vr}: {value} is not a finite number"
+            )));
+        }
+        let Some(f) = self.input_field(vr) else {
+            return Err(UnitError::new(format!(
+                "variable with value reference {vr} cannot be set"
+            )));
+        };
+        *f = value;
+        Ok(())
+    }
+
+    fn get_integer(&self, vr: ValueReference) -> UnitResult<i32> {
+        let p = &self.params;
+        Ok(match vr {
+            vr::N_CARS => p.n_cars,
+            vr::IRREGULARITY_SEED => p.irregularity_seed,
+            vr::WIND_SEED => p.wind_seed,
+            vr::N_DOF => self
+                .model
+                .as_ref()
+                .map_or(0, |m| m.n_dof().min(i32::MAX as usize) as i32),
+            vr::STEPS => self
+                .model
+                .as_ref()
+                .map_or(0, |m| m.steps.min(i32::MAX as u64) as i32),
+            _ => return Err(no_variable("Integer", vr)),
+        })
+    }
+
+    fn set_integer(&mut self, vr: ValueReference, value: i32) -> UnitResult<()> {
+        let p = &mut self.params;
+        let f = match vr {
+            vr::N_CARS => &mut p.n_cars,
+            vr::IRREGULARITY_SEED => &mut p.irregularity_seed,
+            vr::WIND_SEED => &mut p.wind_seed,
+            _ => return Err(no_variable("Integer", vr)),
+        };
+        *f = value;
+        Ok(())
+    }
+
+    fn get_boolean(&self, vr: ValueReference) -> UnitResult<bool> {
+        Ok(match vr {
+            vr::WIND_BARRIER => self.params.wind_barrier,
+            vr::BUFFETING => self.params.buffeting,
+            _ => return Err(no_variable("Boolean", vr)),
+        })
+    }
+
+    fn set_boolean(&mut self, vr: ValueReference, value: bool) -> UnitResult<()> {
+        let f = match vr {
+            vr::WIND_BARRIER => &mut self.params.wind_barrier,
+            vr::BUFFETING => &mut self.params.buffeting,
+            _ => return Err(no_variable("Boolean", vr)),
+        };
+        *f = value;
+        Ok(())
+    }
+
+    fn get_string(&self, vr: ValueReference) -> UnitResult<String> {
+        let p = &self.params;
+        Ok(match vr {
+            vr::FORMATION => p.formation.clone(),
+            vr::VEHICLE_DATA => p.vehicle_data.clone(),
+            vr::IRREGULARITY => p.irregularity.clone(),
+            vr::CONTACT => p.contact.clone(),
+            _ => return Err(no_variable("String", vr)),
+        })
+    }
+
+    fn set_string(&mut self, vr: ValueReference, value: &str) -> UnitResult<()> {
+        let p = &mut self.params;
+        let f = match vr {
+            vr::FORMATION => &mut p.formation,
+            vr::VEHICLE_DATA => &mut p.vehicle_data,
+            vr::IRREGULARITY => &mut p.irregularity,
+            vr::CONTACT => &mut p.contact,
+            _ => return Err(no_variable("String", vr)),
+        };
+        *f = value.to_string();
+        Ok(())
+    }
+}
+
+fmi2_export::export_fmu!(Vehicle);

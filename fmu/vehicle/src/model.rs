@@ -1,0 +1,804 @@
+//! The train at run time: per car M·ü + C·u̇ + K·u = F(t) on the 15 free DOFs (body, bogies), the
+//! wheelsets prescribed by the rail (displacement compatibility: bridge track motion + irregularity),
+//! Newmark-β (average acceleration) inside each communication step, wheel–rail forces from the
+//! wheelsets' force and moment balance, aerodynamic loads (steady + buffeting, seed eq. 6) and the
+//! running maxima of the safety indices (seed eqs. 7–10).
+
+use std::path::PathBuf;
+use std::sync::Arc;
+
+use dynamics::irregularity::{GermanSpectrum, Profile, ProfileSpec};
+use dynamics::newmark::Newmark;
+use dynamics::wind::{WindField, WindSpec};
+use fmi2_export::{Environment, Log, UnitError, UnitResult};
+use serde::{Deserialize, Serialize};
+
+use crate::car::{CarMatrices, Mff, Vf, Vw, NF};
+use crate::data::{Coefficients, VehicleData, BUNDLED, BUNDLED_NAME};
+use crate::variables::{MAX_CARS, MAX_GANGWAYS, MAX_WHEELSETS};
+
+/// x reported for wheelsets beyond `n_cars` (parked far behind the train, with zero forces), m.
+pub const PARKED_X: f64 = -1.0e4;
+
+/// Parameters as set through the variable table (defaults = the table's start values).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Parameters {
+    /// Number of cars, 1 … 16.
+    pub n_cars: i32,
+    /// Car-type letters, head first.
+    pub formation: String,
+    /// Constant train speed V, m/s.
+    pub speed: f64,
+    /// x of the leading wheelset at t = 0, m.
+    pub x0: f64,
+    /// Vehicle data file (empty = bundled CRH2).
+    pub vehicle_data: String,
+    /// `german_low`, `german_high` or `none`.
+    pub irregularity: String,
+    /// Seed of the irregularity.
+    pub irregularity_seed: i32,
+    /// Shortest irregularity wavelength, m.
+    pub lambda_min: f64,
+    /// Longest irregularity wavelength, m.
+    pub lambda_max: f64,
+    /// Mean crosswind U (towards +y), m/s; 0 = no wind.
+    pub wind_speed: f64,
+    /// Wind barrier on the bridge (selects the coefficient set).
+    pub wind_barrier: bool,
+    /// Seed of the fluctuating wind (the bridge's wind_seed).
+    pub wind_seed: i32,
+    /// Buffeting on.
+    pub buffeting: bool,
+    /// Wheel–rail model: `displacement` (displacement compatibility).
+    pub contact: String,
+    /// Largest internal step, s.
+    pub dt_max: f64,
+}
+
+impl Default for Parameters {
+    fn default() -> Self {
+        Self {
+            n_cars: 16,
+            formation: "MTMTTMTMMTMTTMTM".into(),
+            speed: 200.0 / 3.6,
+            x0: 0.0,
+            vehicle_data: String::new(),
+            irregularity: "german_low".into(),
+            irregularity_seed: 1,
+            lambda_min: 1.0,
+            lambda_max: 120.0,
+            wind_speed: 0.0,
+            wind_barrier: true,
+            wind_seed: 1,
+            buffeting: true,
+            contact: "displacement".into(),
+            dt_max: 1e-3,
+        }
+    }
+}
+
+/// Inputs held over a communication step.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Inputs {
+    /// Per wheelset: track dy, dz, rx, vy, vz, wx, sy, sz.
+    pub track: Vec<[f64; 8]>,
+    /// Per gangway: Fy, Fz on car j+1's front end, N.
+    pub gangway: Vec<[f64; 2]>,
+}
+
+impl Default for Inputs {
+    fn default() -> Self {
+        Self {
+            track: vec![[0.0; 8]; MAX_WHEELSETS],
+            gangway: vec![[0.0; 2]; MAX_GANGWAYS],
+        }
+    }
+}
+
+/// Wheel–rail quantities of one wheelset.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct WheelForces {
+    /// Position, m.
+    pub x: f64,
+    /// Rail-on-wheel lateral forces (left, right), N.
+    pub q: [f64; 2],
+    /// Rail-on-wheel vertical forces (left, right), N.
+    pub p: [f64; 2],
+    /// Force on the track: Fy, Fz, Mx (about the track centre line), N, N·m.
+    pub on_track: [f64; 3],
+}
+
+/// Running maxima of the safety indices of one car (seed eqs. 7–10).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Safety {
+    /// Largest wheelset lateral force |Q_L + Q_R|, N.
+    pub q_max: f64,
+    /// Largest derailment factor |Q|/P of a wheel.
+    pub derailment_max: f64,
+    /// Largest offload factor ΔP/P̄ = (P̄ − P)/P̄ of a wheel, P̄ its static load.
+    pub offload_max: f64,
+    /// Largest overturning factor |P_L − P_R|/(P_L + P_R) of a wheelset.
+    pub overturning_max: f64,
+}
+
+/// Outputs at the current time.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Outputs {
+    /// Per wheelset (64).
+    pub wheel: Vec<WheelForces>,
+    /// Per gangway: dy, dz, vy, vz.
+    pub gangway: Vec<[f64; 4]>,
+    /// Per car: ay, az.
+    pub accel: Vec<[f64; 2]>,
+    /// Per car: safety maxima.
+    pub safety: Vec<Safety>,
+}
+
+/// Aerodynamics of one car.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CarWind {
+    /// Steady side force, lift, moment on the body (N, N, N·m).
+    pub steady: [f64; 3],
+    /// Steady resistance, N (reported, not applied).
+    pub resistance: f64,
+    /// Coefficient of u in the buffeting (ρ A U C_S, ρ A U C_L, ρ A U H C_M), N·s/m.
+    pub u_coef: [f64; 3],
+    /// Coefficient of w (½ρA V_R² C'/U …), N·s/m.
+    pub w_coef: [f64; 3],
+}
+
+/// One car's fixed data.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Car {
+    /// Index into the car-type matrices.
+    pub kind: usize,
+    /// Its letter.
+    pub letter: char,
+    /// Length, m.
+    pub length: f64,
+    /// x of the car centre at t = 0, m.
+    pub centre0: f64,
+    /// Aerodynamics.
+    pub wind: CarWind,
+}
+
+/// What does not change after initialisation (shared between FMU-state snapshots).
+#[derive(Debug, PartialEq, Serialize, Deserialize)]
+pub struct Core {
+    /// The data file as read.
+    pub data: VehicleData,
+    /// Matrices per car type.
+    pub kinds: Vec<CarMatrices>,
+    /// The cars, head first.
+    pub cars: Vec<Car>,
+    /// Irregularity, if any.
+    pub profile: Option<Profile>,
+    /// Fluctuating wind, if buffeting.
+    pub field: Option<WindField>,
+    /// Mean wind speed U, m/s.
+    pub wind_speed: f64,
+    /// Speed V, m/s.
+    pub speed: f64,
+}
+
+/// Newmark state of one car's free DOFs.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+struct CarState {
+    u: Vf,
+    v: Vf,
+    a: Vf,
+}
+
+/// The initialised model.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Model {
+    core: Arc<Core>,
+    state: Vec<CarState>,
+    /// Time, s.
+    pub time: f64,
+    /// Inverse effective stiffness per internal step length (bits of h) and car type.
+    cache: Vec<(u64, Arc<Vec<Mff>>)>,
+    /// Track velocity along the wheelset at the previous communication point and that point's step.
+    prev_track_v: Vec<[f64; 3]>,
+    prev_h: f64,
+    /// Wheel loads currently ≤ 0 (warned once per episode).
+    unloaded: Vec<[bool; 2]>,
+    /// Internal steps taken.
+    pub steps: u64,
+    /// Warnings since the last call of `take_events`.
+    events: Vec<String>,
+    outputs: Outputs,
+}
+
+fn fail(message: String) -> UnitError {
+    UnitError::new(message)
+}
+
+fn resolve(path: &str, env: &Environment) -> PathBuf {
+    let p = PathBuf::from(path);
+    match (&env.resource_dir, p.is_relative()) {
+        (Some(dir), true) if !p.exists() => dir.join(p),
+        _ => p,
+    }
+}
+
+/// Read the vehicle data: the given file, or the bundled one (FMU resources, else compiled in).
+pub fn load_data(p: &Parameters, env: &Environment, log: &dyn Log) -> UnitResult<VehicleData> {
+    if !p.vehicle_data.is_empty() {
+        let path = resolve(&p.vehicle_data, env);
+        let text = std::fs::read_to_string(&path)
+            .map_err(|e| fail(format!("vehicle_data: cannot read {}: {e}", path.display())))?;
+        return VehicleData::parse(&text, &path.display().to_string()).map_err(fail);
+    }
+    if let Some(dir) = &env.resource_dir {
+        let path = dir.join(BUNDLED_NAME);
+        if let Ok(text) = std::fs::read_to_string(&path) {
+            return VehicleData::parse(&text, &path.display().to_string()).map_err(fail);
+        }
+    }
+    log.info("vehicle: using the built-in copy of the bundled CRH2 data");
+    VehicleData::parse(BUNDLED, "(built-in crh2.toml)").map_err(fail)
+}
+
+/// Steady aerodynamic loads and buffeting coefficients of a car of length `length` (seed eq. 6).
+pub fn car_wind(data: &VehicleData, c: &Coefficients, length: f64, u: f64, v: f64) -> CarWind {
+    let a = &data.aerodynamics;
+    let area = length * a.reference_height;
+    let h = a.reference_height;
+    let rho = a.air_density;
+    // V_R² = V² + U², q = ½ρV_R².
+    let vr2 = v * v + u * u;
+    let q = 0.5 * rho * vr2;
+    if u <= 0.0 {
+        return CarWind {
+            steady: [0.0; 3],
+            resistance: 0.0,
+            u_coef: [0.0; 3],
+            w_coef: [0.0; 3],
+        };
+    }
+    CarWind {
+        steady: [q * area * c.side, q * area * c.lift, q * area * h * c.moment],
+        resistance: q * area * c.resistance,
+        // ½ρAV_R²·C·2Ūu/V_R² = ρAŪC·u.
+        u_coef: [
+            rho * area * u * c.side,
+            rho * area * u * c.lift,
+            rho * area * u * h * c.moment,
+        ],
+        // ½ρAV_R²·C'·w/Ū.
+        w_coef: [
+            q * area * c.d_side / u,
+            q * area * c.d_lift / u,
+            q * area * h * c.d_moment / u,
+        ],
+    }
+}
+
+impl Model {
+    /// Validate the parameters, read the data and build the model at `env.start_time`.
+    pub fn new(p: &Parameters, env: &Environment, log: &dyn Log) -> UnitResult<Self> {
+        if !(1..=MAX_CARS as i32).contains(&p.n_cars) {
+            return Err(fail(format!("n_cars must be 1 … {MAX_CARS}, got {}", p.n_cars)));
+        }
+        let n = p.n_cars as usize;
+        for (name, v) in [("speed", p.speed), ("x0", p.x0), ("wind_speed", p.wind_speed)] {
+            if !v.is_finite() {
+                return Err(fail(format!("{name} must be a finite number, got {v}")));
+            }
+        }
+        if p.speed < 0.0 {
+            return Err(fail(format!("speed must be ≥ 0 m/s, got {}", p.speed)));
+        }
+        if p.wind_speed < 0.0 {
+            return Err(fail(format!(
+                "wind_speed must be ≥ 0 m/s (0 = no wind), got {}",
+                p.wind_speed
+            )));
+        }
+        if !(p.dt_max > 0.0 && p.dt_max.is_finite()) {
+            return Err(fail(format!(
+                "dt_max must be a finite number > 0 s, got {}",
+                p.dt_max
+            )));
+        }
+        if p.contact != "displacement" {
+            return Err(fail(format!(
+                "contact must be 'displacement' (displacement compatibility), got '{}'",
+                p.contact
+            )));
+        }
+        let data = load_data(p, env, log)?;
+        let letters: Vec<char> = p.formation.chars().collect();
+        if letters.len() != n {
+            return Err(fail(format!(
+                "formation '{}' has {} letters but n_cars = {n}: give one car-type letter per car",
+                p.formation,
+                letters.len()
+            )));
+        }
+        let defined: Vec<String> = data.car.keys().cloned().collect();
+        let mut kinds = Vec::new();
+        let mut kind_letters = Vec::new();
+        for (name, ct) in &data.car {
+            kinds.push(
+                CarMatrices::assemble(ct, &data.general)
+                    .map_err(|e| fail(format!("car type {name}: {e}")))?,
+            );
+            kind_letters.push(name.clone());
+        }
+        let g = &data.general;
+        let mut cars = Vec::with_capacity(n);
+        let mut centre = p.x0;
+        for (i, &ch) in letters.iter().enumerate() {
+            let Some(kind) = kind_letters.iter().position(|l| l.chars().next() == Some(ch)) else {
+                return Err(fail(format!(
+                    "formation '{}': letter '{ch}' at position {} is not a car type of vehicle_data (defined: {})",
+                    p.formation,
+                    i + 1,
+                    defined.join(", ")
+                )));
+            };
+            let length = if i == 0 || i + 1 == n {
+                g.head_tail_length
+            } else {
+                g.intermediate_length
+            };
+            if i == 0 {
+                centre = p.x0 - kinds[kind].wheelset_x[0];
+            } else {
+                centre -= 0.5 * (cars.last().map_or(length, |c: &Car| c.length) + length);
+            }
+            let set = if p.wind_barrier {
+                &data.aerodynamics.barrier
+            } else {
+                &data.aerodynamics.open
+            };
+            let coef = if i == 0 {
+                &set.head
+            } else if i + 1 == n {
+                &set.tail
+            } else {
+                &set.middle
+            };
+            cars.push(Car {
+                kind,
+                letter: ch,
+                length,
+                centre0: centre,
+                wind: car_wind(&data, coef, length, p.wind_speed, p.speed),
+            });
+        }
+        let spectrum = match p.irregularity.as_str() {
+            "german_low" => Some(GermanSpectrum::low()),
+            "german_high" => Some(GermanSpectrum::high()),
+            "none" => None,
+            other => {
+                return Err(fail(format!(
+                    "irregularity must be 'german_low', 'german_high' or 'none', got '{other}'"
+                )))
+            }
+        };
+        let profile = match spectrum {
+            Some(mut s) => {
+                s.b = g.contact_half_distance;
+                let mut spec = ProfileSpec::with_defaults(s, p.irregularity_seed as u32 as u64);
+                spec.lambda_min = p.lambda_min;
+                spec.lambda_max = p.lambda_max;
+                Some(Profile::generate(&spec).map_err(fail)?)
+            }
+            None => None,
+        };
+        let t0 = env.start_time;
+        let field = if p.wind_speed > 0.0 && p.buffeting {
+            let t_end = match env.stop_time {
+                Some(t) => t,
+                None => {
+                    log.info("vehicle: no stop time given; wind field generated for 60 s of travel");
+                    t0 + 60.0
+                }
+            };
+            let spec = WindSpec::with_defaults(p.wind_speed, p.wind_seed as u32 as u64);
+            let last = cars.last().map_or(p.x0, |c| c.centre0);
+            let x_from = (last + p.speed * t0 - 20.0).max(spec.x_start);
+            let x_to = (p.x0 + p.speed * t_end + 20.0).max(x_from);
+            Some(WindField::generate(&spec, x_from, x_to).map_err(|e| fail(format!("vehicle: {e}")))?)
+        } else {
+            None
+        };
+        let state = cars
+            .iter()
+            .map(|c| CarState {
+                u: kinds[c.kind].u_static,
+                v: Vf::zeros(),
+                a: Vf::zeros(),
+            })
+            .collect();
+        let core = Core {
+            data,
+            kinds,
+            cars,
+            profile,
+            field,
+            wind_speed: p.wind_speed,
+            speed: p.speed,
+        };
+        let mut m = Self {
+            core: Arc::new(core),
+            state,
+            time: t0,
+            cache: Vec::new(),
+            prev_track_v: vec![[0.0; 3]; MAX_WHEELSETS],
+            prev_h: 0.0,
+            unloaded: vec![[false; 2]; MAX_WHEELSETS],
+            steps: 0,
+            events: Vec::new(),
+            outputs: Outputs::default(),
+        };
+        let inputs = Inputs::default();
+        m.check_inputs(&inputs)?;
+        m.prev_track_v = m.track_rates(&inputs);
+        m.init_accelerations(&inputs);
+        let zero = vec![[0.0; 3]; MAX_WHEELSETS];
+        m.evaluate(&inputs, 0.0, &zero, true);
+        Ok(m)
+    }
+
+    /// The fixed data.
+    pub fn core(&self) -> &Core {
+        &self.core
+    }
+
+    /// Outputs at the current time.
+    pub fn outputs(&self) -> &Outputs {
+        &self.outputs
+    }
+
+    /// Warnings collected since the last call.
+    pub fn take_events(&mut self) -> Vec<String> {
+        std::mem::take(&mut self.events)
+    }
+
+    /// Body displacement of car `i` relative to static equilibrium (y, z, φ, θ, ψ).
+    pub fn body_displacement(&self, i: usize) -> Option<[f64; 5]> {
+        let s = self.state.get(i)?;
+        let us = self.core.kinds[self.core.cars[i].kind].u_static;
+        Some([
+            s.u[0] - us[0],
+            s.u[1] - us[1],
+            s.u[2] - us[2],
+            s.u[3] - us[3],
+            s.u[4] - us[4],
+        ])
+    }
+
+    /// Free-DOF displacement of car `i` relative to static equilibrium.
+    pub fn free_displacement(&self, i: usize) -> Option<Vf> {
+        let s = self.state.get(i)?;
+        Some(s.u - self.core.kinds[self.core.cars[i].kind].u_static)
+    }
+
+    /// Set the free-DOF displacement of car `i` relative to static equilibrium (tests: free decay).
+    pub fn set_free_displacement(&mut self, i: usize, d: Vf) {
+        if let Some(s) = self.state.get_mut(i) {
+            s.u = self.core.kinds[self.core.cars[i].kind].u_static + d;
+        }
+    }
+
+    fn check_inputs(&self, inputs: &Inputs) -> UnitResult<()> {
+        for (k, row) in inputs.track.iter().enumerate() {
+            for (c, v) in row.iter().enumerate() {
+                if !v.is_finite() {
+                    let name = ["dy", "dz", "rx", "vy", "vz", "wx", "sy", "sz"][c];
+                    return Err(fail(format!(
+                        "input wheelset[{}].track.{name} is {v}: track inputs must be finite",
+                        k + 1
+                    )));
+                }
+            }
+        }
+        for (j, row) in inputs.gangway.iter().enumerate() {
+            for (c, v) in row.iter().enumerate() {
+                if !v.is_finite() {
+                    return Err(fail(format!(
+                        "input gangway[{}].{} is {v}: gangway forces must be finite",
+                        j + 1,
+                        ["Fy", "Fz"][c]
+                    )));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Rate of the track motion along each moving wheelset: (vy + V·sy, vz + V·sz, wx).
+    fn track_rates(&self, inputs: &Inputs) -> Vec<[f64; 3]> {
+        let v = self.core.speed;
+        inputs
+            .track
+            .iter()
+            .map(|t| [t[3] + v * t[6], t[4] + v * t[7], t[5]])
+            .collect()
+    }
+
+    /// Prescribed wheelset motion of car `i` at time t (= self.time + tau): q_w, q̇_w, q̈_w.
+    fn wheelsets(&self, i: usize, inputs: &Inputs, tau: f64, track_acc: &[[f64; 3]]) -> (Vw, Vw, Vw) {
+        let core = &self.core;
+        let car = &core.cars[i];
+        let km = &core.kinds[car.kind];
+        let v = core.speed;
+        let t = self.time + tau;
+        let (mut q, mut qd, mut qdd) = (Vw::zeros(), Vw::zeros(), Vw::zeros());
+        for j in 0..4 {
+            let k = 4 * i + j;
+            let x = car.centre0 + km.wheelset_x[j] + v * t;
+            let tr = &inputs.track[k];
+            let rate = [tr[3] + v * tr[6], tr[4] + v * tr[7], tr[5]];
+            let acc = track_acc.get(k).copied().unwrap_or([0.0; 3]);
+            for c in 0..3 {
+                // Bridge track motion, extrapolated over the step with its rate along the wheelset.
+                q[3 * j + c] = tr[c] + rate[c] * tau;
+                qd[3 * j + c] = rate[c];
+                qdd[3 * j + c] = acc[c];
+            }
+            if let Some(p) = &core.profile {
+                let s = p.sample(x);
+                // Wheelset y ← alignment y_a, z ← vertical profile z_v, φ ← cross-level angle θ_c.
+                for (c, comp) in [(0, 1), (1, 0), (2, 2)] {
+                    q[3 * j + c] += s.r[comp];
+                    qd[3 * j + c] += v * s.d1[comp];
+                    qdd[3 * j + c] += v * v * s.d2[comp];
+                }
+            }
+        }
+        (q, qd, qdd)
+    }
+
+    /// External forces on the free DOFs of car `i` at time t = self.time + tau (gravity, wind, gangways).
+    fn external(&self, i: usize, inputs: &Inputs, tau: f64) -> Vf {
+        let core = &self.core;
+        let car = &core.cars[i];
+        let km = &core.kinds[car.kind];
+        let mut f = km.f_gravity;
+        let w = &car.wind;
+        let mut aero = w.steady;
+        if let Some(field) = &core.field {
+            let x = car.centre0 + core.speed * (self.time + tau);
+            let (u, wv) = field.sample(x, self.time + tau);
+            for c in 0..3 {
+                aero[c] += w.u_coef[c] * u + w.w_coef[c] * wv;
+            }
+        }
+        f[0] += aero[0];
+        f[1] += aero[1];
+        f[2] += aero[2];
+        // Gangway j (0-based) joins car j's rear end and car j+1's front end; F acts on the front end.
+        let hg = core.data.general.gangway_height;
+        let half = 0.5 * car.length;
+        let mut apply = |fy: f64, fz: f64, rx: f64| {
+            // Generalised forces gᵀF at r = (rx, 0, hg): y, z, φ (−r_z F_y), θ (−r_x F_z), ψ (r_x F_y).
+            f[0] += fy;
+            f[1] += fz;
+            f[2] -= hg * fy;
+            f[3] -= rx * fz;
+            f[4] += rx * fy;
+        };
+        if i > 0 {
+            let g = inputs.gangway[i - 1];
+            apply(g[0], g[1], half);
+        }
+        if i + 1 < core.cars.len() {
+            let g = inputs.gangway[i];
+            apply(-g[0], -g[1], -half);
+        }
+        f
+    }
+
+    fn inverse_effective(&mut self, nm: &Newmark) -> UnitResult<Arc<Vec<Mff>>> {
+        let key = nm.h.to_bits();
+        if let Some((_, m)) = self.cache.iter().find(|(k, _)| *k == key) {
+            return Ok(m.clone());
+        }
+        let mut inv = Vec::with_capacity(self.core.kinds.len());
+        for km in &self.core.kinds {
+            // K̂ = K + a0 M + a1 C (Bathe Table 9.3).
+            let k_hat = km.k_ff + km.m_ff * nm.a0 + km.c_ff * nm.a1;
+            let chol = k_hat
+                .cholesky()
+                .ok_or_else(|| fail("vehicle: effective stiffness not positive definite".into()))?;
+            inv.push(chol.inverse());
+        }
+        let arc = Arc::new(inv);
+        if self.cache.len() > 4 {
+            self.cache.remove(0);
+        }
+        self.cache.push((key, arc.clone()));
+        Ok(arc)
+    }
+
+    /// Consistent initial accelerations M a = F − C v − K u (at rest on the track as set).
+    fn init_accelerations(&mut self, inputs: &Inputs) {
+        let acc = vec![[0.0; 3]; MAX_WHEELSETS];
+        for i in 0..self.core.cars.len() {
+            let (q, qd, _) = self.wheelsets(i, inputs, 0.0, &acc);
+            let f = self.external(i, inputs, 0.0);
+            let km = &self.core.kinds[self.core.cars[i].kind];
+            let s = &self.state[i];
+            let r = f - km.k_fw * q - km.c_fw * qd - km.k_ff * s.u - km.c_ff * s.v;
+            let a = Vf::from_fn(|d, _| r[d] / km.m_ff[(d, d)]);
+            self.state[i].a = a;
+        }
+    }
+
+    /// Advance to `t_end` with the inputs held (bridge motion extrapolated with its rates).
+    pub fn step(&mut self, t_end: f64, inputs: &Inputs, dt_max: f64) -> UnitResult<()> {
+        self.check_inputs(inputs)?;
+        let big_h = t_end - self.time;
+        if !(big_h > 0.0) {
+            return Err(fail(format!(
+                "vehicle: step to {t_end} s from {} s is not forward",
+                self.time
+            )));
+        }
+        let n = ((big_h / dt_max) - 1e-9).ceil().max(1.0) as usize;
+        let h = big_h / n as f64;
+        let nm = Newmark::average_acceleration(h);
+        let inv = self.inverse_effective(&nm)?;
+        // Track acceleration along the wheelset: backward difference of the rates between
+        // communication points (the bridge gives no accelerations).
+        let rates = self.track_rates(inputs);
+        let track_acc: Vec<[f64; 3]> = if self.prev_h > 0.0 {
+            rates
+                .iter()
+                .zip(&self.prev_track_v)
+                .map(|(a, b)| {
+                    [
+                        (a[0] - b[0]) / self.prev_h,
+                        (a[1] - b[1]) / self.prev_h,
+                        (a[2] - b[2]) / self.prev_h,
+                    ]
+                })
+                .collect()
+        } else {
+            vec![[0.0; 3]; MAX_WHEELSETS]
+        };
+        for s in 1..=n {
+            let tau = s as f64 * h;
+            for i in 0..self.core.cars.len() {
+                let (q, qd, _) = self.wheelsets(i, inputs, tau, &track_acc);
+                let f_ext = self.external(i, inputs, tau);
+                let core = &self.core;
+                let km = &core.kinds[core.cars[i].kind];
+                let kinv = &inv[core.cars[i].kind];
+                let st = &mut self.state[i];
+                // F = F_ext − K_fw q_w − C_fw q̇_w (the wheelsets drive the car through the primary suspension).
+                let f = f_ext - km.k_fw * q - km.c_fw * qd;
+                // F̂ = F + M(a0 u + a2 v + a3 a) + C(a1 u + a4 v + a5 a).
+                let mterm = st.u * nm.a0 + st.v * nm.a2 + st.a * nm.a3;
+                let cterm = st.u * nm.a1 + st.v * nm.a4 + st.a * nm.a5;
+                let f_hat = f + km.m_ff * mterm + km.c_ff * cterm;
+                let u_new = kinv * f_hat;
+                let a_new = (u_new - st.u) * nm.a0 - st.v * nm.a2 - st.a * nm.a3;
+                st.v += st.a * nm.a6 + a_new * nm.a7;
+                st.a = a_new;
+                st.u = u_new;
+            }
+            self.steps += 1;
+            self.evaluate(inputs, tau, &track_acc, s == n);
+        }
+        self.time = t_end;
+        self.prev_track_v = rates;
+        self.prev_h = big_h;
+        Ok(())
+    }
+
+    /// Wheel forces, safety maxima and (if `publish`) all outputs at time self.time + tau.
+    fn evaluate(&mut self, inputs: &Inputs, tau: f64, acc: &[[f64; 3]], publish: bool) {
+        let n_cars = self.core.cars.len();
+        if self.outputs.wheel.is_empty() {
+            self.outputs.wheel = (0..MAX_WHEELSETS)
+                .map(|_| WheelForces {
+                    x: PARKED_X,
+                    ..WheelForces::default()
+                })
+                .collect();
+            self.outputs.gangway = vec![[0.0; 4]; MAX_GANGWAYS];
+            self.outputs.accel = vec![[0.0; 2]; MAX_CARS];
+            self.outputs.safety = vec![Safety::default(); MAX_CARS];
+        }
+        let g = self.core.data.general.clone();
+        let t = self.time + tau;
+        for i in 0..n_cars {
+            let (q, qd, qdd) = self.wheelsets(i, inputs, tau, acc);
+            let core = self.core.clone();
+            let car = &core.cars[i];
+            let km = &core.kinds[car.kind];
+            let st = &self.state[i];
+            // Generalised suspension forces on the wheelsets, F_s = −(K_wf u + K_ww q_w + C_wf u̇ + C_ww q̇_w).
+            let f_s = -(km.k_wf * st.u + km.k_ww * q + km.c_wf * st.v + km.c_ww * qd);
+            let mut safety = self.outputs.safety[i];
+            for j in 0..4 {
+                let k = 4 * i + j;
+                let mw = km.m_w[3 * j];
+                // Rail on wheelset: R = M_w q̈_w − F_s − F_gravity (F_gravity = −m_w g on z).
+                let ry = km.m_w[3 * j] * qdd[3 * j] - f_s[3 * j];
+                let rz = km.m_w[3 * j + 1] * qdd[3 * j + 1] - f_s[3 * j + 1] + mw * g.gravity;
+                let rphi = km.m_w[3 * j + 2] * qdd[3 * j + 2] - f_s[3 * j + 2];
+                // ΣQ = R_y; P_L + P_R = R_z; b(P_L − P_R) + r0·ΣQ = R_φ (left wheel at +y, contact r0 below the axle).
+                let b = g.contact_half_distance;
+                let p_diff = (rphi - g.wheel_radius * ry) / b;
+                let p = [0.5 * (rz + p_diff), 0.5 * (rz - p_diff)];
+                // Lateral force shared equally by the two wheels (documented assumption).
+                let qq = [0.5 * ry, 0.5 * ry];
+                let x = car.centre0 + km.wheelset_x[j] + core.speed * t;
+                let wf = WheelForces {
+                    x,
+                    q: qq,
+                    p,
+                    // Force on the track: −R; moment about the track centre line at rail level −b(P_L − P_R).
+                    on_track: [-ry, -rz, -b * (p[0] - p[1])],
+                };
+                let p_static = km.static_wheel_load[j];
+                safety.q_max = safety.q_max.max(ry.abs());
+                for side in 0..2 {
+                    if p[side] > 0.0 {
+                        safety.derailment_max = safety.derailment_max.max(qq[side].abs() / p[side]);
+                        self.unloaded[k][side] = false;
+                    } else if !self.unloaded[k][side] {
+                        self.unloaded[k][side] = true;
+                        self.events.push(format!(
+                            "t = {t:.4} s: wheel load of wheelset {} (car {}, {} wheel) fell to {:.1} N ≤ 0 (wheel unloading)",
+                            k + 1,
+                            i + 1,
+                            ["left", "right"][side],
+                            p[side]
+                        ));
+                    }
+                    safety.offload_max = safety.offload_max.max((p_static - p[side]) / p_static);
+                }
+                if rz > 0.0 {
+                    safety.overturning_max = safety.overturning_max.max((p[0] - p[1]).abs() / rz);
+                }
+                self.outputs.wheel[k] = wf;
+            }
+            self.outputs.safety[i] = safety;
+            if publish {
+                let fh = g.floor_height;
+                // Floor point (0, 0, h_f): a_y = ÿ − h_f φ̈, a_z = z̈.
+                self.outputs.accel[i] = [st.a[0] - fh * st.a[2], st.a[1]];
+            }
+        }
+        if publish {
+            let hg = g.gangway_height;
+            for j in 0..n_cars.saturating_sub(1) {
+                let (a, b) = (&self.state[j], &self.state[j + 1]);
+                let (ka, kb) = (
+                    &self.core.kinds[self.core.cars[j].kind],
+                    &self.core.kinds[self.core.cars[j + 1].kind],
+                );
+                let (la, lb) = (0.5 * self.core.cars[j].length, 0.5 * self.core.cars[j + 1].length);
+                let end = |u: &Vf, us: &Vf, rx: f64| {
+                    let d = u - us;
+                    // u_y = y + ψ r_x − φ r_z, u_z = z − θ r_x at r = (r_x, 0, h_g).
+                    [d[0] + d[4] * rx - d[2] * hg, d[1] - d[3] * rx]
+                };
+                let zero = Vf::zeros();
+                let front = end(&b.u, &kb.u_static, lb);
+                let rear = end(&a.u, &ka.u_static, -la);
+                let vfront = end(&b.v, &zero, lb);
+                let vrear = end(&a.v, &zero, -la);
+                self.outputs.gangway[j] = [
+                    front[0] - rear[0],
+                    front[1] - rear[1],
+                    vfront[0] - vrear[0],
+                    vfront[1] - vrear[1],
+                ];
+            }
+        }
+    }
+
+    /// Number of free DOFs integrated.
+    pub fn n_dof(&self) -> usize {
+        NF * self.core.cars.len()
+    }
+}
