@@ -352,3 +352,40 @@ fn stepping_past_the_pressure_file_is_an_error_unless_repeated() {
     u.initialize(&env(), &NoLog).unwrap();
     u.do_step(0.0, 0.1, &NoLog).unwrap();
 }
+
+#[test]
+fn load_sources_add() {
+    // The model is linear and starts at rest: the response to file + synthetic + inputs is the sum
+    // of the responses to each alone.
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("p.csv");
+    let mut text = String::from("time,a,b\nside,left,right\ns_m,0.05,0.2\nh_m,0.5,3\n");
+    for n in 0..=1000 {
+        let t = n as f64 * 1e-3;
+        text.push_str(&format!("{t},{},{}\n", 300.0 * (40.0 * t).sin(), -100.0 * t));
+    }
+    std::fs::write(&file, text).unwrap();
+    let run = |source: &str, with_input: bool| {
+        let mut u = Windshield::default();
+        u.params.integrator = "exact".into();
+        u.params.load_source = source.into();
+        u.params.pressure_file = file.display().to_string();
+        u.initialize(&env(), &NoLog).unwrap();
+        if with_input {
+            u.set_real(vr::P_IN + 107, 250.0).unwrap();
+            u.set_real(vr::BASE_DY, 0.003).unwrap();
+        }
+        for n in 0..500 {
+            u.do_step(n as f64 * 1e-3, 1e-3, &NoLog).unwrap();
+        }
+        (1..=12).flat_map(|j| [u.get_real(vr::MP_W + j).unwrap(), u.get_real(vr::MP_V + j).unwrap()]).collect::<Vec<f64>>()
+    };
+    let all = run("file+synthetic", true);
+    let file_only = run("file", false);
+    let synthetic_only = run("synthetic", false);
+    let inputs_only = run("inputs", true);
+    for (k, x) in all.iter().enumerate() {
+        let sum = file_only[k] + synthetic_only[k] + inputs_only[k];
+        assert!((x - sum).abs() < 1e-9 * x.abs().max(1e-6), "output {k}: {x} vs {sum}");
+    }
+}
