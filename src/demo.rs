@@ -101,7 +101,7 @@ pub fn windshield_seed(options: &DemoOptions) -> Result<DemoReport, String> {
         logging: false,
     };
     let started = Instant::now();
-    run(&resolved, &mut Jacobi { threads: 2 }, &settings, &mut recorder, &mut |_, _| {}).map_err(|e| e.to_string())?;
+    run(&resolved, &mut Jacobi { threads: 0 }, &settings, &mut recorder, &mut |_, _| {}).map_err(|e| e.to_string())?;
     let run_seconds = started.elapsed().as_secs_f64();
     drop(recorder);
 
