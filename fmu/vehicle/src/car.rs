@@ -295,6 +295,11 @@ impl CarMatrices {
         })
     }
 
+    /// Static solution K_ff u = f of the free DOFs (None if K_ff is singular).
+    pub fn static_solve(&self, f: &Vf) -> Option<Vf> {
+        self.k_ff.cholesky().map(|c| c.solve(f))
+    }
+
     /// Natural frequencies (Hz, ascending) of the free DOFs on rigid track: K_ff φ = ω² M_ff φ.
     pub fn rigid_track_frequencies(&self) -> Vec<f64> {
         let s = Mff::from_fn(|i, j| self.k_ff[(i, j)] / (self.m_ff[(i, i)] * self.m_ff[(j, j)]).sqrt());

@@ -438,6 +438,7 @@ impl Model {
         let inputs = Inputs::default();
         m.check_inputs(&inputs)?;
         m.prev_track_v = m.track_rates(&inputs);
+        m.init_static(&inputs)?;
         m.init_accelerations(&inputs);
         let zero = vec![[0.0; 3]; MAX_WHEELSETS];
         m.evaluate(&inputs, 0.0, &zero, true);
@@ -614,6 +615,22 @@ impl Model {
         }
         self.cache.push((key, arc.clone()));
         Ok(arc)
+    }
+
+    /// Start in the quasi-static equilibrium K_ff u = F_ext − K_fw q_w on the initial rail geometry
+    /// and steady wind (no start-up jolt from the irregularity or the steady wind).
+    fn init_static(&mut self, inputs: &Inputs) -> UnitResult<()> {
+        let acc = vec![[0.0; 3]; MAX_WHEELSETS];
+        for i in 0..self.core.cars.len() {
+            let (q, _, _) = self.wheelsets(i, inputs, 0.0, &acc);
+            let f = self.external(i, inputs, 0.0);
+            let km = &self.core.kinds[self.core.cars[i].kind];
+            let u = km
+                .static_solve(&(f - km.k_fw * q))
+                .ok_or_else(|| fail("vehicle: the car's stiffness matrix is singular".into()))?;
+            self.state[i].u = u;
+        }
+        Ok(())
     }
 
     /// Consistent initial accelerations M a = F − C v − K u (at rest on the track as set).

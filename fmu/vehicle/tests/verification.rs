@@ -151,3 +151,246 @@ fn perfect_straight_track_without_wind_gives_no_lateral_response() {
         assert!((w.p[0] - w.p[1]).abs() < 1e-6);
     }
 }
+
+/// Welch PSD (Hann, circular segments of a periodic record), one-sided per rad/m, at bins k·ΔΩ.
+fn welch(x: &[f64], dx: f64, seg: usize) -> Vec<f64> {
+    use dynamics::wind::fft;
+    let n = x.len();
+    let w: Vec<f64> = (0..seg)
+        .map(|i| 0.5 - 0.5 * (2.0 * std::f64::consts::PI * i as f64 / seg as f64).cos())
+        .collect();
+    let u: f64 = w.iter().map(|v| v * v).sum();
+    let mut psd = vec![0.0; seg / 2];
+    let starts: Vec<usize> = (0..n).step_by(seg / 2).collect();
+    for &s in &starts {
+        let mut buf: Vec<(f64, f64)> = (0..seg).map(|i| (x[(s + i) % n] * w[i], 0.0)).collect();
+        fft(&mut buf);
+        for (k, p) in psd.iter_mut().enumerate().skip(1) {
+            // One-sided, per cycle/m: 2Δx|X|²/Σw²; per rad/m: divide by 2π.
+            *p += 2.0 * dx * (buf[k].0.powi(2) + buf[k].1.powi(2)) / u / (2.0 * std::f64::consts::PI);
+        }
+    }
+    psd.iter().map(|p| p / starts.len() as f64).collect()
+}
+
+#[test]
+fn irregularity_psd_matches_the_german_spectra_within_ten_percent() {
+    use dynamics::irregularity::{Component, GermanSpectrum, Profile, ProfileSpec};
+    let seg = 8192;
+    for (level, spectrum) in [("low", GermanSpectrum::low()), ("high", GermanSpectrum::high())] {
+        let seeds = 24;
+        let mut mean: Vec<Vec<f64>> = vec![vec![0.0; seg / 2]; 4];
+        let mut spec = ProfileSpec::with_defaults(spectrum, 0);
+        for seed in 0..seeds {
+            spec.seed = 1000 + seed;
+            let p = Profile::generate(&spec).unwrap();
+            for (c, comp) in Component::ALL.iter().enumerate() {
+                for (m, v) in mean[c].iter_mut().zip(welch(p.grid(*comp), spec.dx, seg)) {
+                    *m += v / seeds as f64;
+                }
+            }
+        }
+        let d_omega = 2.0 * std::f64::consts::PI / (seg as f64 * spec.dx);
+        // Octave bands (wavelengths 96 … 1.5 m) and the last half band 1.5 … 1 m.
+        let edges = [96.0, 48.0, 24.0, 12.0, 6.0, 3.0, 1.5, 1.0];
+        for (c, comp) in Component::ALL.iter().enumerate() {
+            for pair in edges.windows(2) {
+                let (w_lo, w_hi) = (
+                    2.0 * std::f64::consts::PI / pair[0],
+                    2.0 * std::f64::consts::PI / pair[1],
+                );
+                let (mut sample, mut target) = (0.0, 0.0);
+                for k in 1..seg / 2 {
+                    let w = k as f64 * d_omega;
+                    if w >= w_lo && w < w_hi - 0.5 * d_omega {
+                        sample += mean[c][k];
+                        target += spectrum.psd(*comp, w);
+                    }
+                }
+                let ratio = sample / target;
+                println!(
+                    "{level} {comp:?} {:>5.1}-{:>4.1} m: sample/target = {ratio:.4}",
+                    pair[0], pair[1]
+                );
+                assert!(
+                    (ratio - 1.0).abs() < 0.10,
+                    "{level} {comp:?} band {pair:?}: ratio {ratio}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn steady_crosswind_gives_the_table_2_forces_and_the_wheels_carry_them() {
+    use vehicle::model::car_wind;
+    let data = VehicleData::parse(BUNDLED, "bundled").unwrap();
+    let (u, v) = (20.0, 200.0 / 3.6);
+    let set = &data.aerodynamics.barrier;
+    for (name, c, len, table) in [
+        ("head", &set.head, 25.7, [14205.59, 2827.35, -4336.22]),
+        ("middle", &set.middle, 25.0, [3824.56, 2394.35, -1589.80]),
+        ("tail", &set.tail, 25.7, [-6345.59, 899.84, -211.10]),
+    ] {
+        let w = car_wind(&data, c, len, u, v);
+        for k in 0..3 {
+            assert!(
+                (w.steady[k] - table[k]).abs() < 0.01,
+                "{name} {k}: {} vs {}",
+                w.steady[k],
+                table[k]
+            );
+        }
+        // ½ρV_R²AC at another operating point.
+        let (u2, v2) = (13.0, 70.0);
+        let w2 = car_wind(&data, c, len, u2, v2);
+        let expect = 0.5 * 1.225 * (v2 * v2 + u2 * u2) * len * 3.7 * c.side;
+        assert!(
+            (w2.steady[0] - expect).abs() < 1e-9 * expect.abs(),
+            "{name}: {} vs {expect}",
+            w2.steady[0]
+        );
+    }
+    // In the simulation the wheels of each car carry its side force and lift (steady wind, no buffeting).
+    let mut p = rigid_perfect();
+    p.n_cars = 3;
+    p.formation = "MTM".into();
+    p.wind_speed = u;
+    p.buffeting = false;
+    let mut veh = unit(p, 1.0);
+    for step in 1..=500 {
+        veh.advance(step as f64 * 1e-3, &NoLog).unwrap();
+    }
+    let m = veh.model().unwrap();
+    for i in 0..3 {
+        let fy: f64 = m.outputs().wheel[4 * i..4 * i + 4]
+            .iter()
+            .map(|w| w.on_track[0])
+            .sum();
+        let fz: f64 = m.outputs().wheel[4 * i..4 * i + 4]
+            .iter()
+            .map(|w| w.on_track[1])
+            .sum();
+        let steady = m.core().cars[i].wind.steady;
+        let axle = if i == 1 { 120e3 } else { 135e3 };
+        println!(
+            "car {}: side force {:.2} N, wheel sum {fy:.2} N",
+            i + 1,
+            steady[0]
+        );
+        assert!(
+            (fy - steady[0]).abs() < 1e-6 * steady[0].abs(),
+            "car {i}: {fy} vs {}",
+            steady[0]
+        );
+        assert!((fz + 4.0 * axle - steady[1]).abs() < 1e-6 * axle, "car {i}: {fz}");
+        // Leeward (+y, left) wheels are loaded, windward unloaded.
+        let w = &m.outputs().wheel[4 * i];
+        assert!(i == 2 || w.p[0] > w.p[1], "car {i}: {:?}", w.p);
+    }
+}
+
+fn init_error(p: Parameters) -> String {
+    let mut v = Vehicle::with_params(p);
+    match v.init(&env(1.0), &NoLog) {
+        Ok(()) => panic!("initialisation should fail"),
+        Err(e) => e.message,
+    }
+}
+
+#[test]
+fn bad_parameters_fail_with_precise_messages() {
+    let e = init_error(Parameters {
+        n_cars: 0,
+        ..Parameters::default()
+    });
+    assert_eq!(e, "n_cars must be 1 … 16, got 0");
+    let e = init_error(Parameters {
+        n_cars: 17,
+        ..Parameters::default()
+    });
+    assert_eq!(e, "n_cars must be 1 … 16, got 17");
+    let e = init_error(Parameters {
+        n_cars: 3,
+        formation: "MXT".into(),
+        ..Parameters::default()
+    });
+    assert!(
+        e.contains("letter 'X' at position 2 is not a car type of vehicle_data (defined: M, T)"),
+        "{e}"
+    );
+    let e = init_error(Parameters {
+        n_cars: 3,
+        formation: "MTMT".into(),
+        ..Parameters::default()
+    });
+    assert!(e.contains("formation 'MTMT' has 4 letters but n_cars = 3"), "{e}");
+    let e = init_error(Parameters {
+        irregularity: "swiss".into(),
+        ..Parameters::default()
+    });
+    assert!(
+        e.contains("irregularity must be 'german_low', 'german_high' or 'none', got 'swiss'"),
+        "{e}"
+    );
+    let dir = std::env::temp_dir().join(format!("vehicle-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let broken = dir.join("broken.toml");
+    std::fs::write(&broken, "[general\ngravity = 9.81\n").unwrap();
+    let e = init_error(Parameters {
+        vehicle_data: broken.display().to_string(),
+        ..Parameters::default()
+    });
+    assert!(
+        e.starts_with(&format!("vehicle_data {}:", broken.display())) && e.contains("line 1"),
+        "{e}"
+    );
+    let negative = dir.join("negative.toml");
+    std::fs::write(
+        &negative,
+        BUNDLED.replacen("bogie_mass = 3200.0 ", "bogie_mass = -3200.0 ", 1),
+    )
+    .unwrap();
+    let e = init_error(Parameters {
+        vehicle_data: negative.display().to_string(),
+        ..Parameters::default()
+    });
+    assert!(
+        e.contains("car.M.bogie_mass must be a finite number > 0, got -3200"),
+        "{e}"
+    );
+    let unknown = dir.join("unknown.toml");
+    std::fs::write(
+        &unknown,
+        BUNDLED.replacen("[general]\n", "[general]\nspeling = 1.0\n", 1),
+    )
+    .unwrap();
+    let e = init_error(Parameters {
+        vehicle_data: unknown.display().to_string(),
+        ..Parameters::default()
+    });
+    assert!(e.contains("unknown field `speling`"), "{e}");
+    let e = init_error(Parameters {
+        vehicle_data: dir.join("missing.toml").display().to_string(),
+        ..Parameters::default()
+    });
+    assert!(
+        e.contains("vehicle_data: cannot read") && e.contains("missing.toml"),
+        "{e}"
+    );
+    std::fs::remove_dir_all(&dir).ok();
+    // NaN track input.
+    let mut v = unit(rigid_perfect(), 1.0);
+    v.inputs.track[4][1] = f64::NAN;
+    let e = v.advance(1e-3, &NoLog).unwrap_err().message;
+    assert_eq!(
+        e,
+        "input wheelset[5].track.dz is NaN: track inputs must be finite"
+    );
+    use fmi2_export::Unit;
+    let e = v
+        .set_real(vehicle::variables::vr::TRACK + 3, f64::NAN)
+        .unwrap_err()
+        .message;
+    assert!(e.contains("is not a finite number"), "{e}");
+}
