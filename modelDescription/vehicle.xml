@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="vehicle" guid="{da71209b-9a0e-52f6-9967-5a818281d1a8}" description="CRH2-type train of up to 16 cars (27 DOF each: body, 2 bogies, 4 wheelsets) with linear suspensions, displacement-compatible wheel-rail interaction, German track irregularity, crosswind with buffeting and the safety indices of seed 001" version="0.1.0" generationTool="railcosim fmi2-export" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="vehicle" guid="{0affc078-b48f-57f4-9342-333a7caf6b77}" description="CRH2-type train of up to 16 cars (27 DOF each: body, 2 bogies, 4 wheelsets) with linear suspensions, displacement-compatible wheel-rail interaction, German track irregularity, crosswind with buffeting and the safety indices of seed 001" version="0.1.0" generationTool="railcosim fmi2-export" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="vehicle" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -62,7 +62,7 @@
       <String start="german_low"/>
     </ScalarVariable>
     <!-- index 7 -->
-    <ScalarVariable name="contact" valueReference="13" description="Wheel-rail model: displacement (displacement compatibility: the wheelsets follow the rail)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact" valueReference="13" description="Wheel-rail model: displacement (displacement compatibility: the wheelsets follow the rail) or hertz (all 27 DOF free, Hertzian vertical contact with lift-off, linear Kalker creep and lateral contact stiffness)" causality="parameter" variability="fixed" initial="exact">
       <String start="displacement"/>
     </ScalarVariable>
     <!-- index 8 -->

@@ -20,6 +20,28 @@ pub struct VehicleData {
     pub car: BTreeMap<String, CarType>,
     /// Aerodynamic coefficients.
     pub aerodynamics: Aerodynamics,
+    /// Wheel–rail contact data of the `hertz` option (defaults if the section is missing).
+    #[serde(default)]
+    pub contact: ContactData,
+}
+
+/// Data of the Hertzian/Kalker contact option.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ContactData {
+    /// Linear Kalker lateral creep coefficient f22 per wheel, N (creep force −f22·ξ_y).
+    pub creep_coefficient: f64,
+    /// Lateral contact stiffness per wheel (rail lateral + flange, linearised), N/m.
+    pub lateral_stiffness: f64,
+}
+
+impl Default for ContactData {
+    fn default() -> Self {
+        Self {
+            creep_coefficient: 1.2e7,
+            lateral_stiffness: 2.0e7,
+        }
+    }
 }
 
 /// Data common to all cars.
@@ -180,6 +202,8 @@ impl VehicleData {
         ] {
             positive(name, v)?;
         }
+        positive("contact.creep_coefficient", self.contact.creep_coefficient)?;
+        non_negative("contact.lateral_stiffness", self.contact.lateral_stiffness)?;
         finite("general.floor_height", g.floor_height)?;
         finite("general.gangway_height", g.gangway_height)?;
         if self.car.is_empty() {

@@ -5,6 +5,7 @@
 
 pub mod car;
 pub mod data;
+pub mod hertz;
 pub mod model;
 pub mod variables;
 

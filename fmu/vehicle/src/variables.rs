@@ -140,7 +140,7 @@ pub fn model_info() -> ModelInfo {
         Variable::parameter("formation", vr::FORMATION, Value::String(p.formation.clone()), "Car-type letters head first, one per car (types defined in vehicle_data: M motor, T trailer)"),
         Variable::parameter("vehicle_data", vr::VEHICLE_DATA, Value::String(p.vehicle_data.clone()), "Vehicle data file (TOML, see resources/crh2.toml); empty = the bundled CRH2 data"),
         Variable::parameter("irregularity", vr::IRREGULARITY, Value::String(p.irregularity.clone()), "Track irregularity: german_low, german_high or none"),
-        Variable::parameter("contact", vr::CONTACT, Value::String(p.contact.clone()), "Wheel-rail model: displacement (displacement compatibility: the wheelsets follow the rail)"),
+        Variable::parameter("contact", vr::CONTACT, Value::String(p.contact.clone()), "Wheel-rail model: displacement (displacement compatibility: the wheelsets follow the rail) or hertz (all 27 DOF free, Hertzian vertical contact with lift-off, linear Kalker creep and lateral contact stiffness)"),
         Variable::parameter("wind_barrier", vr::WIND_BARRIER, Value::Boolean(p.wind_barrier), "Wind barrier on the bridge (selects the aerodynamic coefficients with or without barrier)"),
         Variable::parameter("buffeting", vr::BUFFETING, Value::Boolean(p.buffeting), "Add buffeting (seed eq. 6) from the shared fluctuating wind field to the steady wind (when wind_speed > 0)"),
     ];

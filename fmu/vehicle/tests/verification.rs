@@ -394,3 +394,76 @@ fn bad_parameters_fail_with_precise_messages() {
         .message;
     assert!(e.contains("is not a finite number"), "{e}");
 }
+
+#[test]
+fn hertz_static_compression_and_crosswind_lift_off() {
+    use std::sync::Mutex;
+    use vehicle::hertz::{hertz_g, static_compression};
+    // At rest on perfect track each wheel carries half its axle load through δ = G·P^{2/3}.
+    let mut p = rigid_perfect();
+    p.n_cars = 2;
+    p.formation = "MT".into();
+    p.contact = "hertz".into();
+    let mut v = unit(p.clone(), 1.0);
+    for s in 1..=200 {
+        v.advance(s as f64 * 1e-3, &NoLog).unwrap();
+    }
+    let m = v.model().unwrap();
+    let g = hertz_g(0.43);
+    let h = &m.core().hertz.as_ref().unwrap()[0];
+    for (i, axle) in [(0, 135e3), (1, 120e3)] {
+        for j in 0..4 {
+            let w = &m.outputs().wheel[4 * i + j];
+            for side in 0..2 {
+                assert!(
+                    (w.p[side] / (axle / 2.0) - 1.0).abs() < 1e-6,
+                    "car {i} ws {j}: {:?}",
+                    w.p
+                );
+                assert!(w.q[side].abs() < 1e-6, "{:?}", w.q);
+            }
+        }
+    }
+    let delta = static_compression(g, 67.5e3);
+    assert!((h.delta_static[0] - g * 67.5e3f64.powf(2.0 / 3.0)).abs() < 1e-15);
+    println!(
+        "G = {g:.4e} m/N^(2/3), static compression at 67.5 kN: {:.4} mm",
+        delta * 1e3
+    );
+    assert!((delta - 4.57e-8 * 0.43f64.powf(-0.149) * 67.5e3f64.powf(2.0 / 3.0)).abs() < 1e-12);
+
+    // A strong crosswind without barrier unloads the windward (right, −y) wheels: lift-off is reported,
+    // loads never go negative.
+    struct Collect(Mutex<Vec<String>>);
+    impl fmi2_export::Log for Collect {
+        fn log(&self, _s: fmi2_export::Severity, _c: &str, m: &str) {
+            self.0.lock().unwrap().push(m.to_string());
+        }
+    }
+    let log = Collect(Mutex::new(Vec::new()));
+    p.n_cars = 1;
+    p.formation = "T".into();
+    p.wind_speed = 90.0;
+    p.wind_barrier = false;
+    p.buffeting = false;
+    let mut v = unit(p, 1.0);
+    let mut p_min = f64::INFINITY;
+    for s in 1..=1000 {
+        v.advance(s as f64 * 1e-3, &log).unwrap();
+        for w in &v.model().unwrap().outputs().wheel[..4] {
+            p_min = p_min.min(w.p[0].min(w.p[1]));
+            assert!(w.p.iter().chain(&w.q).all(|x| x.is_finite()));
+        }
+    }
+    let events = log.0.lock().unwrap();
+    println!(
+        "minimum wheel load {p_min} N; {} warnings, first: {:?}",
+        events.len(),
+        events.first()
+    );
+    assert!(p_min >= 0.0);
+    assert!(
+        events.iter().any(|e| e.contains("lift-off of the right wheel")),
+        "{events:?}"
+    );
+}
