@@ -467,3 +467,92 @@ fn hertz_static_compression_and_crosswind_lift_off() {
         "{events:?}"
     );
 }
+
+#[test]
+fn free_decay_of_the_secondary_vertical_stage_matches_the_sdof_closed_form() {
+    // Primary springs made rigid: the body bounces on the four air springs alone, an SDOF system
+    // m_c ü + 4c_sz u̇ + 4k_sz u = 0 with ζ = 4c_sz / (2√(4k_sz m_c)), ω_d = ω√(1 − ζ²).
+    let mut text = BUNDLED.to_string();
+    text = text.replace(
+        "primary_vertical_stiffness = 1.04e6",
+        "primary_vertical_stiffness = 1.0e12",
+    );
+    let dir = std::env::temp_dir().join(format!("vehicle-decay-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("rigid_primary.toml");
+    std::fs::write(&file, &text).unwrap();
+    let mut p = rigid_perfect();
+    p.n_cars = 1;
+    p.formation = "T".into();
+    p.vehicle_data = file.display().to_string();
+    p.dt_max = 1e-4;
+    let mut v = unit(p, 5.0);
+    std::fs::remove_dir_all(&dir).ok();
+    let data = VehicleData::parse(&text, "test").unwrap();
+    let ct = &data.car["T"];
+    let (m, k, c) = (
+        ct.body_mass,
+        4.0 * ct.secondary_vertical_stiffness,
+        4.0 * ct.secondary_vertical_damping,
+    );
+    let w = (k / m).sqrt();
+    let zeta = c / (2.0 * (k * m).sqrt());
+    let wd = w * (1.0 - zeta * zeta).sqrt();
+    let mut d = vehicle::car::Vf::zeros();
+    d[1] = 0.01;
+    v.model_mut().unwrap().set_free_displacement(0, d);
+    // z(t) of the body; the extremes of a free decay from rest are T_d/2 apart with ratio e^{−ζωT_d/2}.
+    let dt = 1e-3;
+    let mut z = vec![0.01];
+    for s in 1..=3000 {
+        v.advance(s as f64 * dt, &NoLog).unwrap();
+        z.push(v.model().unwrap().body_displacement(0).unwrap()[1]);
+    }
+    let extremes: Vec<(f64, f64)> = (1..z.len() - 1)
+        .filter(|&i| (z[i] - z[i - 1]) * (z[i + 1] - z[i]) < 0.0)
+        .map(|i| {
+            // Parabola through three samples.
+            let (a, b, cc) = (z[i - 1], z[i], z[i + 1]);
+            let off = 0.5 * (a - cc) / (a - 2.0 * b + cc);
+            ((i as f64 + off) * dt, b - 0.25 * (a - cc) * off)
+        })
+        .collect();
+    let (t1, z1) = extremes[0];
+    let half_period = std::f64::consts::PI / wd;
+    let ratio = (z1 / 0.01).abs();
+    let expected = (-zeta * w * half_period).exp();
+    println!("ζ = {zeta:.4}, f_d = {:.4} Hz: first extreme at {t1:.4} s (closed form {half_period:.4} s), ratio {ratio:.5} (closed form {expected:.5})", wd / (2.0 * std::f64::consts::PI));
+    assert!(z1 < 0.0);
+    assert!((t1 / half_period - 1.0).abs() < 5e-3, "{t1} vs {half_period}");
+    assert!((ratio / expected - 1.0).abs() < 2e-2, "{ratio} vs {expected}");
+}
+
+#[test]
+fn gangway_forces_act_equal_and_opposite_on_the_two_car_ends() {
+    let mut p = rigid_perfect();
+    p.n_cars = 2;
+    p.formation = "MT".into();
+    let mut v = unit(p, 5.0);
+    v.inputs.gangway[0] = [2000.0, -1000.0];
+    for s in 1..=5000 {
+        v.advance(s as f64 * 1e-3, &NoLog).unwrap();
+    }
+    let m = v.model().unwrap();
+    let fy: f64 = m.outputs().wheel[..8].iter().map(|w| w.on_track[0]).sum();
+    let fz: f64 = m.outputs().wheel[..8].iter().map(|w| w.on_track[1]).sum();
+    let g = m.outputs().gangway[0];
+    println!(
+        "gangway 1: dy {:.3e} m, dz {:.3e} m; wheel sums Fy {fy:.3e} N, Fz + weight {:.3e} N",
+        g[0],
+        g[1],
+        fz + 4.0 * (135e3 + 120e3)
+    );
+    // Internal force: the track sees no net load from it (up to the still decaying sway, < 1 % of the
+    // gangway force after 5 s); car 2's front end is pushed +y and down, car 1's rear −y and up.
+    assert!(
+        fy.abs() < 20.0 && (fz + 4.0 * (135e3 + 120e3)).abs() < 20.0,
+        "{fy} {fz}"
+    );
+    assert!(g[0] > 1e-3 && g[1] < -1e-3, "{g:?}");
+    assert!(g[2].abs() < 1e-3 && g[3].abs() < 1e-3, "settling: {g:?}");
+}
