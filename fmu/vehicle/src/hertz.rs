@@ -66,7 +66,7 @@ pub const SIDES: [f64; 2] = [1.0, -1.0];
 impl HertzCar {
     /// Build from the car's compatibility matrices (their static wheel loads define P_s).
     pub fn new(cm: &CarMatrices, g: &General, contact: &ContactData, speed: f64) -> Result<Self, String> {
-        if !(speed > 0.0) {
+        if speed.is_nan() || speed <= 0.0 {
             return Err(
                 "contact = 'hertz' needs speed > 0 (the creepage is the slip velocity divided by V)".into(),
             );

@@ -338,7 +338,7 @@ impl Model {
         let mut cars = Vec::with_capacity(n);
         let mut centre = p.x0;
         for (i, &ch) in letters.iter().enumerate() {
-            let Some(kind) = kind_letters.iter().position(|l| l.chars().next() == Some(ch)) else {
+            let Some(kind) = kind_letters.iter().position(|l| l.starts_with(ch)) else {
                 return Err(fail(format!(
                     "formation '{}': letter '{ch}' at position {} is not a car type of vehicle_data (defined: {})",
                     p.formation,
@@ -795,7 +795,7 @@ impl Model {
             return self.step_hertz(t_end, inputs, dt_max);
         }
         let big_h = t_end - self.time;
-        if !(big_h > 0.0) {
+        if big_h.is_nan() || big_h <= 0.0 {
             return Err(fail(format!(
                 "vehicle: step to {t_end} s from {} s is not forward",
                 self.time
@@ -856,7 +856,7 @@ impl Model {
     /// Hertz option: Newmark on all 27 DOFs per car with the contact remainder iterated.
     fn step_hertz(&mut self, t_end: f64, inputs: &Inputs, dt_max: f64) -> UnitResult<()> {
         let big_h = t_end - self.time;
-        if !(big_h > 0.0) {
+        if big_h.is_nan() || big_h <= 0.0 {
             return Err(fail(format!(
                 "vehicle: step to {t_end} s from {} s is not forward",
                 self.time

@@ -556,3 +556,54 @@ fn gangway_forces_act_equal_and_opposite_on_the_two_car_ends() {
     assert!(g[0] > 1e-3 && g[1] < -1e-3, "{g:?}");
     assert!(g[2].abs() < 1e-3 && g[3].abs() < 1e-3, "settling: {g:?}");
 }
+
+#[test]
+fn buffeting_samples_the_shared_wind_field_at_the_moving_cars() {
+    use dynamics::wind::{WindField, WindSpec};
+    let mut p = rigid_perfect();
+    p.n_cars = 2;
+    p.formation = "MT".into();
+    p.wind_speed = 20.0;
+    p.wind_seed = 7;
+    p.x0 = 100.0;
+    let v = unit(p.clone(), 2.0);
+    let field = v.model().unwrap().core().field.as_ref().unwrap();
+    // The bridge builds its field from the same defaults and seed: same spec, same u(x, t), w(x, t)
+    // (an independently generated range over the bridge gives identical samples).
+    assert_eq!(*field.spec(), WindSpec::with_defaults(20.0, 7));
+    let bridge_side = WindField::generate(&WindSpec::with_defaults(20.0, 7), 0.0, 330.0).unwrap();
+    for (x, t) in [(50.0, 0.3), (101.7, 1.25), (200.0, 1.9)] {
+        let (a, b) = (field.sample(x, t), bridge_side.sample(x, t));
+        assert!(
+            (a.0 - b.0).abs() < 1e-6 && (a.1 - b.1).abs() < 1e-6,
+            "{a:?} vs {b:?}"
+        );
+    }
+    // Buffeting makes the side force fluctuate around the steady value; without it the force is steady.
+    let series = |buffeting: bool| {
+        let mut q = p.clone();
+        q.buffeting = buffeting;
+        let mut v = unit(q, 2.0);
+        let mut s = Vec::new();
+        for k in 1..=2000 {
+            v.advance(k as f64 * 1e-3, &NoLog).unwrap();
+            s.push(
+                v.model().unwrap().outputs().wheel[..4]
+                    .iter()
+                    .map(|w| w.on_track[0])
+                    .sum::<f64>(),
+            );
+        }
+        s
+    };
+    let (steady, gusty) = (series(false), series(true));
+    let spread =
+        |s: &[f64]| s.iter().cloned().fold(f64::MIN, f64::max) - s.iter().cloned().fold(f64::MAX, f64::min);
+    println!(
+        "head car lateral force spread over 2 s: steady {:.3e} N, with buffeting {:.1} N",
+        spread(&steady),
+        spread(&gusty)
+    );
+    assert!(spread(&steady) < 1e-3);
+    assert!(spread(&gusty) > 100.0);
+}
