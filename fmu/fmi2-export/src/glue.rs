@@ -813,14 +813,35 @@ unsafe fn get_values<U: Unit, T>(
     })
 }
 
-/// `fmi2GetReal`.
+/// `fmi2GetReal`: after initialisation a non-finite value is never handed out silently — the call
+/// answers `fmi2Error` naming the variable and the time (a unit whose state has diverged).
 pub unsafe fn fmi2_get_real<U: Unit>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    get_values::<U, _>(c, "fmi2GetReal", VarType::Real, vr, nvr, value, |u, r| u.get_real(r))
+    guarded::<U>(c, "fmi2GetReal", |inst| {
+        inst.require(GET_PHASES)?;
+        let vrs = slice(vr, nvr, "vr")?;
+        let out = slice_mut(value, nvr, "value")?;
+        let checked = matches!(inst.glue.phase, Phase::StepComplete | Phase::Terminated);
+        for (&r, slot) in vrs.iter().zip(out.iter_mut()) {
+            let v = inst.model.lookup(VarType::Real, r)?;
+            let x = inst
+                .unit
+                .get_real(r)
+                .map_err(|e| format!("getting '{}' failed: {e}", v.name))?;
+            if checked && !x.is_finite() {
+                return Err(format!(
+                    "'{}' is {x} at t = {:?}: the unit's state is not finite",
+                    v.name, inst.glue.time
+                ));
+            }
+            *slot = x;
+        }
+        Ok(fmi2OK)
+    })
 }
 
 /// `fmi2GetInteger`.
