@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="vehicle" guid="{0affc078-b48f-57f4-9342-333a7caf6b77}" description="CRH2-type train of up to 16 cars (27 DOF each: body, 2 bogies, 4 wheelsets) with linear suspensions, displacement-compatible wheel-rail interaction, German track irregularity, crosswind with buffeting and the safety indices of seed 001" version="0.1.0" generationTool="railcosim fmi2-export" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="vehicle" guid="{2dfb9a60-f641-595d-ba1a-6b4adacb7c90}" description="CRH2-type train of up to 16 cars (27 DOF each: body, 2 bogies, 4 wheelsets) with linear suspensions, displacement-compatible wheel-rail interaction, German track irregularity, crosswind with buffeting and the safety indices of seed 001" version="0.1.0" generationTool="railcosim fmi2-export" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="vehicle" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -74,7 +74,7 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 10 -->
-    <ScalarVariable name="speed" valueReference="20" description="Constant train speed V (default 200 km/h); passed on as train.speed" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="speed" valueReference="20" description="Constant train speed V (default 200 km/h, at most 200 m/s); passed on as train.speed" causality="parameter" variability="fixed" initial="exact">
       <Real start="55.55555555555556" unit="m/s" min="0.0"/>
     </ScalarVariable>
     <!-- index 11 -->
@@ -82,7 +82,7 @@
       <Real start="0.0" unit="m"/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="wind_speed" valueReference="22" description="Mean crosswind U perpendicular to the track, blowing towards +y; 0 = no wind" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wind_speed" valueReference="22" description="Mean crosswind U perpendicular to the track, blowing towards +y (at most 100 m/s); 0 = no wind" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.0" unit="m/s" min="0.0"/>
     </ScalarVariable>
     <!-- index 13 -->

@@ -21,6 +21,13 @@ use crate::variables::{MAX_CARS, MAX_GANGWAYS, MAX_WHEELSETS};
 /// x reported for wheelsets beyond `n_cars` (parked far behind the train, with zero forces), m.
 pub const PARKED_X: f64 = -1.0e4;
 
+/// Largest accepted train speed, m/s (720 km/h).
+pub const MAX_SPEED: f64 = 200.0;
+/// Largest accepted mean crosswind, m/s.
+pub const MAX_WIND: f64 = 100.0;
+/// Largest accepted |x0|, m.
+pub const MAX_X0: f64 = 1.0e6;
+
 /// Parameters as set through the variable table (defaults = the table's start values).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Parameters {
@@ -294,14 +301,20 @@ impl Model {
                 return Err(fail(format!("{name} must be a finite number, got {v}")));
             }
         }
-        if p.speed < 0.0 {
-            return Err(fail(format!("speed must be ≥ 0 m/s, got {}", p.speed)));
-        }
-        if p.wind_speed < 0.0 {
+        if !(0.0..=MAX_SPEED).contains(&p.speed) {
             return Err(fail(format!(
-                "wind_speed must be ≥ 0 m/s (0 = no wind), got {}",
+                "speed must be 0 … {MAX_SPEED} m/s, got {}",
+                p.speed
+            )));
+        }
+        if !(0.0..=MAX_WIND).contains(&p.wind_speed) {
+            return Err(fail(format!(
+                "wind_speed must be 0 … {MAX_WIND} m/s (0 = no wind), got {:?}",
                 p.wind_speed
             )));
+        }
+        if p.x0.abs() > MAX_X0 {
+            return Err(fail(format!("x0 must lie within ±{MAX_X0} m, got {:?}", p.x0)));
         }
         if !(p.dt_max > 0.0 && p.dt_max.is_finite()) {
             return Err(fail(format!(

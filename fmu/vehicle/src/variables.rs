@@ -83,9 +83,9 @@ macro_rules! real_parameters {
 }
 
 real_parameters! {
-    speed = 20, "speed", "m/s", Some(0.0), "Constant train speed V (default 200 km/h); passed on as train.speed";
+    speed = 20, "speed", "m/s", Some(0.0), "Constant train speed V (default 200 km/h, at most 200 m/s); passed on as train.speed";
     x0 = 21, "x0", "m", None, "Position of the leading wheelset at t = 0 (x = 0 at the first abutment's bearing line)";
-    wind_speed = 22, "wind_speed", "m/s", Some(0.0), "Mean crosswind U perpendicular to the track, blowing towards +y; 0 = no wind";
+    wind_speed = 22, "wind_speed", "m/s", Some(0.0), "Mean crosswind U perpendicular to the track, blowing towards +y (at most 100 m/s); 0 = no wind";
     lambda_min = 23, "irregularity_lambda_min", "m", Some(0.0), "Shortest wavelength of the track irregularity";
     lambda_max = 24, "irregularity_lambda_max", "m", Some(0.0), "Longest wavelength of the track irregularity (at most the 1638.4 m period of the profile)";
     dt_max = 25, "dt_max", "s", Some(0.0), "Largest internal Newmark step; each communication step is split into equal steps no longer than this";

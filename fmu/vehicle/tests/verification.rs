@@ -326,6 +326,16 @@ fn bad_parameters_fail_with_precise_messages() {
     });
     assert!(e.contains("formation 'MTMT' has 4 letters but n_cars = 3"), "{e}");
     let e = init_error(Parameters {
+        speed: 1e300,
+        ..Parameters::default()
+    });
+    assert_eq!(e, "speed must be 0 … 200 m/s, got 1e300");
+    let e = init_error(Parameters {
+        wind_speed: -1.0,
+        ..Parameters::default()
+    });
+    assert_eq!(e, "wind_speed must be 0 … 100 m/s (0 = no wind), got -1.0");
+    let e = init_error(Parameters {
         irregularity: "swiss".into(),
         ..Parameters::default()
     });
