@@ -303,7 +303,7 @@ impl Model {
         }
         if !(0.0..=MAX_SPEED).contains(&p.speed) {
             return Err(fail(format!(
-                "speed must be 0 … {MAX_SPEED} m/s, got {}",
+                "speed must be 0 … {MAX_SPEED} m/s, got {:?}",
                 p.speed
             )));
         }
