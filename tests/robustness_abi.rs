@@ -9,6 +9,7 @@
 
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::path::{Path, PathBuf};
+use std::process::Command;
 use std::sync::{Mutex, OnceLock};
 use std::time::Instant;
 
@@ -1023,6 +1024,7 @@ const CASE_FLOOR: usize = 300;
 
 #[test]
 fn misuse_battery_through_the_c_abi_of_every_unit() {
+    let _guard = serial();
     let mut report = Vec::new();
     let mut all_failures = Vec::new();
     for u in units() {
@@ -1103,4 +1105,264 @@ fn misuse_battery_through_the_c_abi_of_every_unit() {
         all_failures.len(),
         all_failures.iter().take(60).cloned().collect::<Vec<_>>().join("\n")
     );
+}
+
+// ---------------------------------------------------------------------------------------------
+// Threads, leaks, memory growth
+
+/// Tests that measure the process (RSS) must not overlap the others of this binary.
+static SERIAL: Mutex<()> = Mutex::new(());
+
+fn serial() -> std::sync::MutexGuard<'static, ()> {
+    SERIAL.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+/// A deterministic small excitation of every Real input: instance `k`, step `n`.
+fn excitation(u: &UnitFiles, k: usize, n: usize) -> (Vec<u32>, Vec<f64>) {
+    let mut vrs = Vec::new();
+    let mut vals = Vec::new();
+    for (j, v) in u.vars(Causality::Input, "Real").iter().enumerate() {
+        let VariableKind::Real(r) = &v.kind else { continue };
+        let base = r.start.unwrap_or(0.0);
+        let phase = 0.3 * n as f64 + k as f64 + 0.1 * j as f64;
+        let mut x = base + 0.01 * (1.0 + base.abs()) * phase.sin();
+        if let Some(lo) = r.min {
+            x = x.max(lo);
+        }
+        if let Some(hi) = r.max {
+            x = x.min(hi);
+        }
+        vrs.push(v.value_reference);
+        vals.push(x);
+    }
+    (vrs, vals)
+}
+
+/// One instance `k` from instantiation to free: the bits of every Real output after every step.
+fn run_instance(u: &UnitFiles, b: &Binding, k: usize, steps: usize) -> Vec<u64> {
+    let i = started(u, b, None);
+    let outs = u.real_outputs();
+    let (t0, h) = (u.start(), u.step());
+    let mut bits = Vec::with_capacity(steps * outs.len());
+    for n in 0..steps {
+        let (vrs, vals) = excitation(u, k, n);
+        assert_eq!(i.set_real(&vrs, &vals), OK, "{}: {:?}", u.id, i.drain());
+        assert_eq!(i.step(t0 + n as f64 * h, h), OK, "{}: {:?}", u.id, i.drain());
+        let (s, v) = i.get_real(&outs);
+        assert_eq!(s, OK, "{}: {:?}", u.id, i.drain());
+        bits.extend(v.iter().map(|x| x.to_bits()));
+    }
+    assert_eq!(i.terminate(), OK);
+    bits
+}
+
+const THREADS: usize = 8;
+const THREAD_STEPS: usize = 40;
+
+#[test]
+fn eight_instances_on_threads_match_running_them_one_by_one() {
+    let _guard = serial();
+    for u in units() {
+        let b = Binding::load(&u.library()).unwrap();
+        let began = Instant::now();
+        let sequential: Vec<Vec<u64>> = (0..THREADS).map(|k| run_instance(u, &b, k, THREAD_STEPS)).collect();
+        let t_seq = began.elapsed();
+        let began = Instant::now();
+        let concurrent: Vec<Vec<u64>> = std::thread::scope(|s| {
+            let handles: Vec<_> = (0..THREADS)
+                .map(|k| {
+                    let b = &b;
+                    s.spawn(move || run_instance(u, b, k, THREAD_STEPS))
+                })
+                .collect();
+            handles.into_iter().map(|h| h.join().unwrap()).collect()
+        });
+        let t_par = began.elapsed();
+        for k in 0..THREADS {
+            assert!(sequential[k] == concurrent[k], "{}: instance {k} on a thread differs from its run alone", u.id);
+        }
+        let nonzero = sequential[0].iter().filter(|&&x| f64::from_bits(x) != 0.0).count();
+        assert!(nonzero > 0, "{}: every output is zero: the comparison would be trivial", u.id);
+        assert!(sequential[0] != sequential[1], "{}: instances 0 and 1 should see different inputs", u.id);
+        println!(
+            "{}: {THREADS} instances x {THREAD_STEPS} steps, {} output values each, bit-identical; one by one {:.2} s, on threads {:.2} s",
+            u.id,
+            sequential[0].len(),
+            t_seq.as_secs_f64(),
+            t_par.as_secs_f64()
+        );
+    }
+}
+
+/// One instantiate / initialise / step / state / free cycle.
+fn cycle(u: &UnitFiles, b: &Binding, steps: usize) {
+    let i = started(u, b, None);
+    let (t0, h) = (u.start(), u.step());
+    for n in 0..steps {
+        let (vrs, vals) = excitation(u, 0, n);
+        assert_eq!(i.set_real(&vrs, &vals), OK);
+        assert_eq!(i.step(t0 + n as f64 * h, h), OK);
+    }
+    let (s, st) = i.get_state();
+    assert_eq!(s, OK);
+    let mut size = 0usize;
+    assert_eq!(unsafe { (b.serialized_fmu_state_size)(i.c, st, &mut size) }, OK);
+    assert_eq!(i.free_state(st), OK);
+    let strings: Vec<u32> = u.md.model_variables.iter().filter(|v| kind_name(&v.kind) == "String").map(|v| v.value_reference).collect();
+    let mut out = vec![std::ptr::null::<c_char>(); strings.len()];
+    assert_eq!(unsafe { (b.get_string)(i.c, strings.as_ptr(), strings.len(), out.as_mut_ptr()) }, OK);
+    // One error on the way out, so the error path is covered too.
+    assert_eq!(i.step(t0, -1.0), ERROR);
+    assert_eq!(unsafe { (b.reset)(i.c) }, OK);
+}
+
+/// Cycles per unit under valgrind (CI-sized; the issue asks 10 000 outside CI).
+const VALGRIND_CYCLES: usize = 20;
+const CYCLE_STEPS: usize = 5;
+
+/// The child side of [`no_definitely_lost_bytes_under_valgrind`]: does nothing unless the parent set
+/// `RAILCOSIM_LEAK_ROOT`.
+#[test]
+fn leak_cycles_child() {
+    let (Some(root), Some(id)) = (std::env::var_os("RAILCOSIM_LEAK_ROOT"), std::env::var_os("RAILCOSIM_LEAK_ID")) else {
+        return;
+    };
+    let cycles: usize = std::env::var("RAILCOSIM_LEAK_CYCLES").ok().and_then(|c| c.parse().ok()).unwrap_or(VALGRIND_CYCLES);
+    let u = UnitFiles::from_root(&id.to_string_lossy(), Path::new(&root));
+    let b = Binding::load(&u.library()).unwrap();
+    for _ in 0..cycles {
+        cycle(&u, &b, CYCLE_STEPS);
+    }
+    // Kept loaded: unloading drops the library's per-process description cache on the floor
+    // (counted separately, see docs/robustness.md), and valgrind could not name the frames.
+    if std::env::var_os("RAILCOSIM_LEAK_UNLOAD").is_some() {
+        drop(b);
+    } else {
+        static KEEP: Mutex<Vec<Binding>> = Mutex::new(Vec::new());
+        KEEP.lock().unwrap().push(b);
+    }
+}
+
+/// "definitely lost: 1,234 bytes in 5 blocks" → 1234; "All heap blocks were freed" → 0.
+fn definitely_lost(valgrind_stderr: &str) -> Option<u64> {
+    if valgrind_stderr.contains("All heap blocks were freed") {
+        return Some(0);
+    }
+    let line = valgrind_stderr.lines().find(|l| l.contains("definitely lost:"))?;
+    let after = line.split("definitely lost:").nth(1)?;
+    let number: String = after.trim().split(' ').next()?.chars().filter(char::is_ascii_digit).collect();
+    number.parse().ok()
+}
+
+#[test]
+fn no_definitely_lost_bytes_under_valgrind() {
+    // Serialised with the RSS test: collecting the children's output allocates in this process.
+    let _guard = serial();
+    let have = Command::new("valgrind").arg("--version").output().is_ok_and(|o| o.status.success());
+    assert!(have, "valgrind is needed for this test (apt-get install valgrind)");
+    let exe = std::env::current_exe().unwrap();
+    // (unit, unload the library at the end?, cycles)
+    let runs: Vec<(&UnitFiles, bool, usize)> = units()
+        .iter()
+        .flat_map(|u| [(u, false, VALGRIND_CYCLES), (u, true, UNLOAD_CYCLES)])
+        .collect();
+    let results: Vec<(String, bool, usize, Result<(u64, f64), String>)> = std::thread::scope(|s| {
+        let handles: Vec<_> = runs
+            .iter()
+            .map(|&(u, unload, cycles)| {
+                let exe = &exe;
+                s.spawn(move || {
+                    let began = Instant::now();
+                    let out = Command::new("valgrind")
+                        .args(["--leak-check=full", "--error-exitcode=3", "--errors-for-leak-kinds=definite"])
+                        .arg(exe)
+                        .args(["--exact", "leak_cycles_child", "--test-threads=1", "--nocapture"])
+                        .env("RAILCOSIM_LEAK_ROOT", &u.root)
+                        .env("RAILCOSIM_LEAK_ID", &u.id)
+                        .env("RAILCOSIM_LEAK_CYCLES", cycles.to_string())
+                        .env(if unload { "RAILCOSIM_LEAK_UNLOAD" } else { "RAILCOSIM_LEAK_NO_UNLOAD" }, "1")
+                        .output()
+                        .unwrap();
+                    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
+                    let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
+                    let r = match (out.status.code(), definitely_lost(&stderr)) {
+                        // With dlclose the known per-load loss makes valgrind exit 3; bounded below.
+                        (Some(0), Some(lost)) | (Some(3), Some(lost)) if stdout.contains("1 passed") && (unload || lost == 0) => Ok((lost, began.elapsed().as_secs_f64())),
+                        (code, lost) => Err(format!("exit {code:?}, definitely lost {lost:?}\n{stdout}\n{stderr}")),
+                    };
+                    (u.id.clone(), unload, cycles, r)
+                })
+            })
+            .collect();
+        handles.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    for (id, unload, cycles, r) in &results {
+        let mode = if *unload { "then dlclose" } else { "library kept loaded" };
+        match r {
+            Ok((lost, secs)) => println!(
+                "{id}: {cycles} cycles ({CYCLE_STEPS} steps each) under valgrind, {mode}: {lost} bytes definitely lost ({secs:.1} s)"
+            ),
+            Err(e) => panic!("{id}: valgrind run ({mode}) failed: {e}"),
+        }
+    }
+    for (id, unload, _, r) in &results {
+        let lost = r.as_ref().map(|(l, _)| *l).unwrap_or(u64::MAX);
+        if *unload {
+            // Known: the per-process description cache of the export glue (a `static`) is not freed
+            // when the library is unloaded — once per load, independent of the number of instances.
+            assert!(lost <= UNLOAD_BOUND, "{id}: {lost} bytes lost per library load");
+        } else {
+            assert_eq!(lost, 0, "{id}: definitely lost bytes over instance cycles");
+        }
+    }
+}
+
+/// Cycles of the run that unloads the library at the end.
+const UNLOAD_CYCLES: usize = 1;
+/// Bound on what one dlclose loses (the description cache: 49 KB to 350 KB for our units).
+const UNLOAD_BOUND: u64 = 1 << 20;
+
+fn vm_rss_kib() -> u64 {
+    let status = std::fs::read_to_string("/proc/self/status").unwrap();
+    let line = status.lines().find(|l| l.starts_with("VmRSS:")).unwrap();
+    line.split_whitespace().nth(1).unwrap().parse().unwrap()
+}
+
+const RSS_WARMUP: usize = 30;
+const RSS_CYCLES: usize = 300;
+
+/// Allowed growth of the resident set over the measured cycles (allocator noise, not leaks: 1 KiB
+/// lost per cycle would be 300 KiB).
+const RSS_BOUND_KIB: u64 = 4 * 1024;
+
+#[test]
+fn resident_memory_is_flat_across_cycles() {
+    let _guard = serial();
+    let mut report = Vec::new();
+    for u in units() {
+        let b = Binding::load(&u.library()).unwrap();
+        let began = Instant::now();
+        for _ in 0..RSS_WARMUP {
+            cycle(u, &b, CYCLE_STEPS);
+        }
+        let before = vm_rss_kib();
+        for n in 0..RSS_CYCLES {
+            cycle(u, &b, CYCLE_STEPS);
+            if std::env::var_os("RAILCOSIM_RSS_TRACE").is_some() && n % 50 == 0 {
+                println!("{}: cycle {n}: VmRSS {} KiB", u.id, vm_rss_kib());
+            }
+        }
+        let after = vm_rss_kib();
+        let growth = after.saturating_sub(before);
+        let line = format!(
+            "{}: VmRSS {before} KiB after {RSS_WARMUP} cycles, {after} KiB after {RSS_CYCLES} more: +{growth} KiB ({:.1} s)",
+            u.id,
+            began.elapsed().as_secs_f64()
+        );
+        println!("{line}");
+        report.push((u.id.clone(), growth, line));
+    }
+    for (id, growth, line) in report {
+        assert!(growth <= RSS_BOUND_KIB, "{id}: resident memory grew: {line}");
+    }
 }
