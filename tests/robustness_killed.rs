@@ -1,0 +1,98 @@
+//! Killed runs: `railcosim run` stopped by SIGKILL (and by SIGINT, which the master does not handle
+//! yet, so it dies the same way) leaves a CSV whose every line is a complete row. See
+//! `docs/robustness.md`.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+mod common;
+
+use std::os::unix::process::ExitStatusExt;
+use std::path::Path;
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+/// Starts a long windshield run (600 s of simulated time, every output recorded) writing `csv`.
+fn long_run(csv: &Path) -> Child {
+    Command::new(common::railcosim_bin())
+        .args(["run", common::windshield().to_str().unwrap(), "--stop", "600", "-q", "-o", csv.to_str().unwrap()])
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap()
+}
+
+/// Waits until the run has written some rows (at most 20 s), then another `extra`.
+fn wait_for_rows(csv: &Path, extra: Duration) {
+    let began = Instant::now();
+    while began.elapsed() < Duration::from_secs(20) {
+        if std::fs::read(csv).map(|b| b.iter().filter(|&&c| c == b'\n').count() > 20).unwrap_or(false) {
+            break;
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    std::thread::sleep(extra);
+}
+
+/// Every line ends with a newline and has the header's column count of numbers; times increase.
+/// Returns (rows, last time).
+fn check_complete_rows(csv: &Path) -> (usize, f64) {
+    let text = std::fs::read_to_string(csv).unwrap();
+    assert!(text.ends_with('\n'), "torn last line: {:?}", text.lines().last());
+    let mut reader = csv::ReaderBuilder::new().flexible(true).from_path(csv).unwrap();
+    let columns = reader.headers().unwrap().len();
+    assert!(columns > 10, "expected every output recorded, got {columns} columns");
+    let mut rows = 0;
+    let mut last = f64::NEG_INFINITY;
+    for (n, record) in reader.records().enumerate() {
+        let record = record.unwrap();
+        assert_eq!(record.len(), columns, "row {n} has {} of {columns} fields", record.len());
+        for field in record.iter() {
+            let x: f64 = field.parse().unwrap_or_else(|_| panic!("row {n}: {field:?} is no number"));
+            assert!(x.is_finite(), "row {n}: {field}");
+        }
+        let t: f64 = record[0].parse().unwrap();
+        assert!(t > last, "row {n}: time {t} after {last}");
+        last = t;
+        rows += 1;
+    }
+    (rows, last)
+}
+
+#[test]
+fn a_run_killed_with_sigkill_leaves_only_complete_rows() {
+    let dir = common::scratch("robustness-sigkill");
+    let csv = dir.join("killed.csv");
+    let mut child = long_run(&csv);
+    wait_for_rows(&csv, Duration::from_millis(1000));
+    child.kill().unwrap();
+    let status = child.wait().unwrap();
+    assert_eq!(status.signal(), Some(9), "the run should have been killed mid-way: {status:?}");
+    let (rows, last) = check_complete_rows(&csv);
+    assert!(rows > 20, "only {rows} rows");
+    println!("SIGKILL: {rows} complete rows up to t = {last} s, no torn line");
+}
+
+#[test]
+fn a_run_interrupted_with_sigint_leaves_only_complete_rows() {
+    let dir = common::scratch("robustness-sigint");
+    let csv = dir.join("interrupted.csv");
+    let mut child = long_run(&csv);
+    wait_for_rows(&csv, Duration::from_millis(1000));
+    let kill = Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap();
+    assert!(kill.success());
+    let began = Instant::now();
+    let status = loop {
+        if let Some(s) = child.try_wait().unwrap() {
+            break s;
+        }
+        if began.elapsed() > Duration::from_secs(10) {
+            child.kill().unwrap();
+            panic!("the run did not stop within 10 s of SIGINT");
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    let (rows, last) = check_complete_rows(&csv);
+    assert!(rows > 20, "only {rows} rows");
+    // Today the master installs no SIGINT handler: the default action ends it like SIGKILL (no
+    // "stopped at" message, units not freed). The rows written are intact either way.
+    println!("SIGINT: exit {status:?}, {rows} complete rows up to t = {last} s, no torn line");
+}
