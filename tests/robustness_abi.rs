@@ -831,11 +831,12 @@ fn input_cases(u: &UnitFiles, i: &Inst, p: &Phases, bat: &mut Battery) {
 fn step_cases(u: &UnitFiles, b: &Binding, i: &Inst, p: &Phases, bat: &mut Battery) {
     let t0 = u.start();
     let h = u.step();
-    let cases: [(&str, f64, f64); 8] = [
+    let cases: [(&str, f64, f64); 9] = [
         ("h = 0", t0, 0.0),
         ("h < 0", t0, -h),
         ("h = NaN", t0, f64::NAN),
         ("h = +inf", t0, f64::INFINITY),
+        ("h = 1e300 (would need ~1e300 internal steps)", t0, 1e300),
         ("t = NaN", f64::NAN, h),
         ("t skips ahead by 10 h", t0 + 10.0 * h, h),
         ("t goes back by h", t0 - h, h),

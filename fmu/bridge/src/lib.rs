@@ -84,6 +84,9 @@ impl Bridge {
     }
 }
 
+/// Most internal steps one communication step may take.
+const MAX_INTERNAL_STEPS: f64 = 1e6;
+
 impl Unit for Bridge {
     fn model_info() -> ModelInfo {
         variables::model_info()
@@ -110,6 +113,15 @@ impl Unit for Bridge {
     }
 
     fn do_step(&mut self, current_time: f64, step_size: f64, _log: &dyn Log) -> UnitResult<()> {
+        // A step that needs millions of internal steps would hold the host for minutes or forever.
+        let internal = step_size / self.params.dt_max;
+        if internal > MAX_INTERNAL_STEPS {
+            return Err(UnitError::new(format!(
+                "a communication step of {step_size} s needs {internal:.3e} internal steps of dt_max = {} s \
+                 (at most {MAX_INTERNAL_STEPS:e}): use shorter communication steps or a larger dt_max",
+                self.params.dt_max
+            )));
+        }
         self.advance(current_time + step_size)
     }
 

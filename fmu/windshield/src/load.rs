@@ -132,6 +132,11 @@ impl SampledLoad {
         i
     }
 
+    /// The shortest interval between samples, s.
+    pub fn sample_interval(&self) -> Option<f64> {
+        self.times.windows(2).map(|w| w[1] - w[0]).reduce(f64::min)
+    }
+
     /// First and last sample time, s.
     pub fn span(&self) -> (f64, f64) {
         (self.times[0], self.times[self.times.len() - 1])

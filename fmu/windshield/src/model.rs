@@ -93,6 +93,8 @@ enum Integrator {
 
 /// Largest rk45 step, s (bounds how far ahead the synthetic load is generated).
 const RK45_H_MAX: f64 = 0.02;
+/// Most internal steps (load samples or rk45 steps) one communication step may take.
+const MAX_INTERNAL_STEPS: f64 = 1e7;
 
 /// The initialised model.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -464,6 +466,19 @@ impl Model {
 
     /// Advance from the current time to t_end with inputs held.
     pub fn step(&mut self, t_end: f64, u: &Inputs, p: &Parameters) -> UnitResult<()> {
+        // The finest grid the step walks: load samples, or rk45's largest step.
+        let finest = [self.synthetic.as_ref().map(|_| p.load_dt), self.file.as_ref().and_then(SampledLoad::sample_interval)]
+            .into_iter()
+            .flatten()
+            .fold(RK45_H_MAX, f64::min);
+        let internal = (t_end - self.t) / finest;
+        if internal > MAX_INTERNAL_STEPS {
+            return Err(fail(format!(
+                "a communication step of {} s needs {internal:.3e} internal steps of {finest} s (at most \
+                 {MAX_INTERNAL_STEPS:e}): use shorter communication steps",
+                t_end - self.t
+            )));
+        }
         if let Some(f) = &self.file {
             let (_, last) = f.span();
             if !f.repeats() && t_end > last + 1e-9 * last.abs().max(1.0) {
