@@ -2,13 +2,14 @@
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use railcosim::algorithm::{
-    run as run_system, Algorithm, GaussSeidel, Iterative, IterativeOptions, Jacobi, NonConvergence,
+    run_cancellable as run_system, Algorithm, GaussSeidel, Iterative, IterativeOptions, Jacobi, NonConvergence,
     RunSettings,
 };
 use railcosim::fmi2::Fmu;
@@ -221,12 +222,18 @@ pub fn run(args: &RunArgs) -> Result<(), String> {
             bar.set_position(n);
         }
     };
+    // Ctrl-C stops the run at the next communication point: rows flushed, units freed, time said.
+    static INTERRUPTED: AtomicBool = AtomicBool::new(false);
+    if let Err(e) = ctrlc::set_handler(|| INTERRUPTED.store(true, Ordering::Relaxed)) {
+        log::warn!("Ctrl-C will end the run without a clean stop: {e}");
+    }
     let result = run_system(
         &resolved,
         algorithm.as_mut(),
         &settings,
         &mut recorder,
         &mut progress,
+        &INTERRUPTED,
     );
     bar.finish_and_clear();
     let rows = recorder.rows();

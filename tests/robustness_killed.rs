@@ -1,6 +1,6 @@
-//! Killed runs: `railcosim run` stopped by SIGKILL (and by SIGINT, which the master does not handle
-//! yet, so it dies the same way) leaves a CSV whose every line is a complete row. See
-//! `docs/robustness.md`.
+//! Killed runs: `railcosim run` stopped by SIGKILL leaves a CSV whose every line is a complete row;
+//! stopped by SIGINT (Ctrl-C) it also stops cleanly at the next communication point, frees its units
+//! and says where it stopped. See `docs/robustness.md`.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 mod common;
@@ -92,7 +92,19 @@ fn a_run_interrupted_with_sigint_leaves_only_complete_rows() {
     };
     let (rows, last) = check_complete_rows(&csv);
     assert!(rows > 20, "only {rows} rows");
-    // Today the master installs no SIGINT handler: the default action ends it like SIGKILL (no
-    // "stopped at" message, units not freed). The rows written are intact either way.
-    println!("SIGINT: exit {status:?}, {rows} complete rows up to t = {last} s, no torn line");
+    // A clean stop: an ordinary exit (not death by the signal) with one line saying where.
+    assert_eq!(status.signal(), None, "ended by the signal instead of stopping: {status:?}");
+    assert_eq!(status.code(), Some(1), "{status:?}");
+    let mut stderr = String::new();
+    std::io::Read::read_to_string(&mut child.stderr.take().unwrap(), &mut stderr).unwrap();
+    assert!(stderr.contains("interrupted at t = "), "stderr: {stderr}");
+    let said: f64 = stderr
+        .split("interrupted at t = ")
+        .nth(1)
+        .and_then(|r| r.split(' ').next())
+        .and_then(|v| v.parse().ok())
+        .unwrap();
+    // The CSV ends at the communication point the master names.
+    assert!((said - last).abs() < 1e-9, "said t = {said}, last row t = {last}");
+    println!("SIGINT: exit {status:?}, {rows} complete rows up to t = {last} s, stderr: {}", stderr.trim());
 }

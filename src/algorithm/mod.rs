@@ -12,6 +12,8 @@ pub use gauss_seidel::GaussSeidel;
 pub use iterative::{Iterative, IterativeOptions, NonConvergence};
 pub use jacobi::Jacobi;
 
+use std::sync::atomic::{AtomicBool, Ordering};
+
 use crate::fmi2::Fmi2Error;
 use crate::system::Resolved;
 
@@ -68,6 +70,12 @@ pub enum RunError {
     /// The observer (recorder) failed.
     #[error("recording: {0}")]
     Record(#[from] std::io::Error),
+    /// The run was asked to stop (Ctrl-C); every completed step was recorded.
+    #[error("interrupted at t = {time} s; the results up to there are kept")]
+    Interrupted {
+        /// The last communication point reached, s.
+        time: f64,
+    },
 }
 
 impl RunError {
@@ -175,6 +183,19 @@ pub fn run(
     observer: &mut dyn Observer,
     progress: &mut dyn FnMut(u64, u64),
 ) -> Result<RunSummary, RunError> {
+    run_cancellable(resolved, algorithm, settings, observer, progress, &AtomicBool::new(false))
+}
+
+/// [`run`], stopping with [`RunError::Interrupted`] at the next communication point once `cancel`
+/// is set (units are freed, the observer finished).
+pub fn run_cancellable(
+    resolved: &Resolved,
+    algorithm: &mut dyn Algorithm,
+    settings: &RunSettings,
+    observer: &mut dyn Observer,
+    progress: &mut dyn FnMut(u64, u64),
+    cancel: &AtomicBool,
+) -> Result<RunSummary, RunError> {
     let steps = settings.steps()?;
     let mut coupled = Coupled::instantiate(resolved, settings.logging)?;
     observer.attach(resolved, &mut coupled)?;
@@ -186,6 +207,7 @@ pub fn run(
         progress,
         &mut coupled,
         steps,
+        cancel,
     );
     let finished = observer.finish();
     let summary = result?;
@@ -202,6 +224,7 @@ fn run_steps(
     progress: &mut dyn FnMut(u64, u64),
     coupled: &mut Coupled,
     steps: u64,
+    cancel: &AtomicBool,
 ) -> Result<RunSummary, RunError> {
     coupled.initialize(resolved, settings.start, Some(settings.stop), settings.tolerance)?;
     algorithm.prepare(coupled)?;
@@ -217,6 +240,9 @@ fn run_steps(
     observer.observe(0, settings.start, steps == 0, coupled, &initial)?;
     for n in 0..steps {
         let t = settings.point(n, steps);
+        if cancel.load(Ordering::Relaxed) {
+            return Err(RunError::Interrupted { time: t });
+        }
         let t_next = settings.point(n + 1, steps);
         let stats = algorithm.step(coupled, t, t_next - t)?;
         coupled.time = t_next;
