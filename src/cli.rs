@@ -9,8 +9,8 @@ use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use railcosim::algorithm::{
-    run_cancellable as run_system, Algorithm, GaussSeidel, Iterative, IterativeOptions, Jacobi, NonConvergence,
-    RunSettings,
+    run_cancellable as run_system, Algorithm, GaussSeidel, Iterative, IterativeOptions, Jacobi,
+    NonConvergence, RunSettings,
 };
 use railcosim::fmi2::Fmu;
 use railcosim::record::Recorder;

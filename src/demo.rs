@@ -86,12 +86,15 @@ pub fn windshield_seed(options: &DemoOptions) -> Result<DemoReport, String> {
         .ok_or("packaging wrote no windshield.fmu")?;
     std::fs::create_dir_all(&options.out).map_err(io(&options.out))?;
     let system = windshield_seed_system(fmu, options.stop, options.step)?;
-    crate::ssp::write_ssd(&system, &options.out.join("windshield_seed.ssd"), None).map_err(|e| e.to_string())?;
+    crate::ssp::write_ssd(&system, &options.out.join("windshield_seed.ssd"), None)
+        .map_err(|e| e.to_string())?;
     let resolved = system.resolve().map_err(|e| e.to_string())?;
 
     let results = options.out.join("windshield_seed.csv");
     let file = std::fs::File::create(&results).map_err(io(&results))?;
-    let patterns = ["*.mp[*", "*.left.q[*", "*.right.q[*", "*.Fy", "*.steps"].map(String::from).to_vec();
+    let patterns = ["*.mp[*", "*.left.q[*", "*.right.q[*", "*.Fy", "*.steps"]
+        .map(String::from)
+        .to_vec();
     let mut recorder = Recorder::new(std::io::BufWriter::new(file), patterns, 1);
     let settings = RunSettings {
         start: 0.0,
@@ -101,7 +104,14 @@ pub fn windshield_seed(options: &DemoOptions) -> Result<DemoReport, String> {
         logging: false,
     };
     let started = Instant::now();
-    run(&resolved, &mut Jacobi { threads: 0 }, &settings, &mut recorder, &mut |_, _| {}).map_err(|e| e.to_string())?;
+    run(
+        &resolved,
+        &mut Jacobi { threads: 0 },
+        &settings,
+        &mut recorder,
+        &mut |_, _| {},
+    )
+    .map_err(|e| e.to_string())?;
     let run_seconds = started.elapsed().as_secs_f64();
     drop(recorder);
 
@@ -120,19 +130,47 @@ pub fn windshield_seed(options: &DemoOptions) -> Result<DemoReport, String> {
                 table.get(&name).map(|col| (name, col.values.as_slice()))
             })
             .collect();
-        let ls: Vec<Line> = series.iter().map(|(label, y)| Line { label: label.clone(), x: &table.time, y }).collect();
-        lines(&path, &format!("Normal displacement at measuring point {j}"), "time [s]", "w [mm]", &ls, 1e3)?;
+        let ls: Vec<Line> = series
+            .iter()
+            .map(|(label, y)| Line {
+                label: label.clone(),
+                x: &table.time,
+                y,
+            })
+            .collect();
+        lines(
+            &path,
+            &format!("Normal displacement at measuring point {j}"),
+            "time [s]",
+            "w [mm]",
+            &ls,
+            1e3,
+        )?;
         plots.push(path);
     }
     let points: Vec<f64> = (1..=12).map(f64::from).collect();
-    let rms: Vec<Vec<f64>> = stats.iter().map(|s| s.points.iter().map(|p| p.rms_w).collect()).collect();
+    let rms: Vec<Vec<f64>> = stats
+        .iter()
+        .map(|s| s.points.iter().map(|p| p.rms_w).collect())
+        .collect();
     let ls: Vec<Line> = stats
         .iter()
         .zip(&rms)
-        .map(|(s, y)| Line { label: format!("{} RMS w", s.component), x: &points, y })
+        .map(|(s, y)| Line {
+            label: format!("{} RMS w", s.component),
+            x: &points,
+            y,
+        })
         .collect();
     let path = options.out.join("rms_per_point.svg");
-    lines(&path, "RMS normal displacement per measuring point", "measuring point", "RMS w [mm]", &ls, 1e3)?;
+    lines(
+        &path,
+        "RMS normal displacement per measuring point",
+        "measuring point",
+        "RMS w [mm]",
+        &ls,
+        1e3,
+    )?;
     plots.push(path);
 
     let summary = options.out.join("summary.md");

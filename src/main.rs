@@ -101,7 +101,8 @@ fn run(cli: Cli) -> Result<(), String> {
                 ..railcosim::demo::DemoOptions::default()
             };
             let report = railcosim::demo::windshield_seed(&options)?;
-            let summary = std::fs::read_to_string(&report.summary).map_err(|e| format!("{}: {e}", report.summary.display()))?;
+            let summary = std::fs::read_to_string(&report.summary)
+                .map_err(|e| format!("{}: {e}", report.summary.display()))?;
             println!("{summary}");
             for p in &report.plots {
                 println!("plot: {}", p.display());

@@ -30,7 +30,11 @@ fn demo_writes_results_summary_and_plots() {
     assert!(summary.contains("| 12 | right |") && summary.contains("16.74 s"));
     for p in &report.plots {
         let svg = std::fs::read_to_string(p).unwrap();
-        assert!(svg.starts_with("<svg") && svg.contains("polyline"), "{}", p.display());
+        assert!(
+            svg.starts_with("<svg") && svg.contains("polyline"),
+            "{}",
+            p.display()
+        );
     }
     // The system file the demo wrote runs again through the SSP reader.
     let system = railcosim::ssp::read(&out.path().join("windshield_seed.ssd")).unwrap();

@@ -37,14 +37,24 @@ fn every_packaged_unit_validates_and_simulates_in_fmpy() {
         ..PackageOptions::default()
     };
     let fmus = package_units(&options).unwrap();
-    assert!(fmus.len() >= 2, "expected the windshield and the bridge at least, got {fmus:?}");
+    assert!(
+        fmus.len() >= 2,
+        "expected the windshield and the bridge at least, got {fmus:?}"
+    );
     for fmu in &fmus {
         let id = fmu.file_stem().unwrap().to_string_lossy().into_owned();
-        let status = Command::new(common::python()).args(["-c", GENERIC, fmu.to_str().unwrap()]).status().unwrap();
+        let status = Command::new(common::python())
+            .args(["-c", GENERIC, fmu.to_str().unwrap()])
+            .status()
+            .unwrap();
         assert!(status.success(), "{id}: FMPy validation or simulation failed");
         let own = root.join("fmu").join(&id).join("tests/fmpy_check.py");
         if own.exists() {
-            let status = Command::new(common::python()).arg(&own).arg(fmu).status().unwrap();
+            let status = Command::new(common::python())
+                .arg(&own)
+                .arg(fmu)
+                .status()
+                .unwrap();
             assert!(status.success(), "{id}: {} failed", own.display());
         }
     }

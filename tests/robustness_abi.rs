@@ -48,7 +48,11 @@ impl UnitFiles {
         self.root
             .join("binaries")
             .join(railcosim::fmi2::PLATFORM)
-            .join(format!("{}{}", self.md.co_simulation.model_identifier, std::env::consts::DLL_SUFFIX))
+            .join(format!(
+                "{}{}",
+                self.md.co_simulation.model_identifier,
+                std::env::consts::DLL_SUFFIX
+            ))
     }
 
     fn resources(&self) -> PathBuf {
@@ -80,7 +84,10 @@ impl UnitFiles {
     }
 
     fn real_outputs(&self) -> Vec<u32> {
-        self.vars(Causality::Output, "Real").iter().map(|v| v.value_reference).collect()
+        self.vars(Causality::Output, "Real")
+            .iter()
+            .map(|v| v.value_reference)
+            .collect()
     }
 }
 
@@ -104,7 +111,10 @@ fn units() -> &'static [UnitFiles] {
             ..PackageOptions::default()
         };
         let fmus = package_units(&options).unwrap();
-        assert!(fmus.len() >= 2, "expected at least the windshield and the bridge, got {fmus:?}");
+        assert!(
+            fmus.len() >= 2,
+            "expected at least the windshield and the bridge, got {fmus:?}"
+        );
         fmus.iter()
             .map(|fmu| {
                 let id = fmu.file_stem().unwrap().to_string_lossy().into_owned();
@@ -162,7 +172,8 @@ unsafe extern "C" fn sink_logger(
     }
 }
 
-type Fixed = unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, *const c_char);
+type Fixed =
+    unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, *const c_char);
 
 /// Test-only: a non-variadic function called through the variadic logger type (same registers for
 /// these pointer/int arguments on x86_64 SysV and aarch64 Linux).
@@ -217,7 +228,16 @@ impl<'a> Inst<'a> {
     }
 
     fn setup(&self, start: f64, stop: Option<f64>) -> fmi2Status {
-        unsafe { (self.b.setup_experiment)(self.c, 0, 0.0, start, i32::from(stop.is_some()), stop.unwrap_or(0.0)) }
+        unsafe {
+            (self.b.setup_experiment)(
+                self.c,
+                0,
+                0.0,
+                start,
+                i32::from(stop.is_some()),
+                stop.unwrap_or(0.0),
+            )
+        }
     }
 
     fn enter(&self) -> fmi2Status {
@@ -308,7 +328,8 @@ impl Battery {
         if (0..=5).contains(&status) {
             true
         } else {
-            self.failures.push(format!("{what}: status {status} is no fmi2Status"));
+            self.failures
+                .push(format!("{what}: status {status} is no fmi2Status"));
             false
         }
     }
@@ -319,12 +340,14 @@ impl Battery {
             return;
         }
         if status != ERROR && status != FATAL {
-            self.failures.push(format!("{what}: expected fmi2Error, got {status}"));
+            self.failures
+                .push(format!("{what}: expected fmi2Error, got {status}"));
         }
         if let Some(i) = inst {
             let logged = i.drain();
             if !logged.iter().any(|(s, m)| *s >= ERROR && !m.is_empty()) {
-                self.failures.push(format!("{what}: error without a logged reason ({logged:?})"));
+                self.failures
+                    .push(format!("{what}: error without a logged reason ({logged:?})"));
             }
         }
     }
@@ -336,7 +359,8 @@ impl Battery {
         }
         let logged = inst.drain();
         if status >= ERROR && !logged.iter().any(|(s, m)| *s >= ERROR && !m.is_empty()) {
-            self.failures.push(format!("{what}: error status {status} without a logged reason"));
+            self.failures
+                .push(format!("{what}: error status {status} without a logged reason"));
         }
     }
 
@@ -350,8 +374,9 @@ impl Battery {
             self.any(&format!("{what}: fmi2GetReal outputs"), g, inst);
             if g == OK {
                 if let Some((r, x)) = outs.iter().zip(&v).find(|(_, x)| !x.is_finite()) {
-                    self.failures
-                        .push(format!("{what}: the step succeeded but output vr {r} is {x} (silent non-finite output)"));
+                    self.failures.push(format!(
+                        "{what}: the step succeeded but output vr {r} is {x} (silent non-finite output)"
+                    ));
                 }
             }
         }
@@ -377,26 +402,86 @@ fn null_instance_cases(b: &Binding, bat: &mut Battery) {
     let mut buf = [0 as c_char; 16];
     let mut status: fmi2Status = 0;
     unsafe {
-        bat.error("NULL: fmi2SetDebugLogging", (b.set_debug_logging)(n, 1, 0, std::ptr::null()), None);
-        bat.error("NULL: fmi2SetupExperiment", (b.setup_experiment)(n, 0, 0.0, 0.0, 0, 0.0), None);
-        bat.error("NULL: fmi2EnterInitializationMode", (b.enter_initialization_mode)(n), None);
-        bat.error("NULL: fmi2ExitInitializationMode", (b.exit_initialization_mode)(n), None);
+        bat.error(
+            "NULL: fmi2SetDebugLogging",
+            (b.set_debug_logging)(n, 1, 0, std::ptr::null()),
+            None,
+        );
+        bat.error(
+            "NULL: fmi2SetupExperiment",
+            (b.setup_experiment)(n, 0, 0.0, 0.0, 0, 0.0),
+            None,
+        );
+        bat.error(
+            "NULL: fmi2EnterInitializationMode",
+            (b.enter_initialization_mode)(n),
+            None,
+        );
+        bat.error(
+            "NULL: fmi2ExitInitializationMode",
+            (b.exit_initialization_mode)(n),
+            None,
+        );
         bat.error("NULL: fmi2Terminate", (b.terminate)(n), None);
         bat.error("NULL: fmi2Reset", (b.reset)(n), None);
-        bat.error("NULL: fmi2GetReal", (b.get_real)(n, vr.as_ptr(), 1, r.as_mut_ptr()), None);
-        bat.error("NULL: fmi2GetInteger", (b.get_integer)(n, vr.as_ptr(), 1, i.as_mut_ptr()), None);
-        bat.error("NULL: fmi2GetBoolean", (b.get_boolean)(n, vr.as_ptr(), 1, i.as_mut_ptr()), None);
-        bat.error("NULL: fmi2GetString", (b.get_string)(n, vr.as_ptr(), 1, s.as_mut_ptr()), None);
-        bat.error("NULL: fmi2SetReal", (b.set_real)(n, vr.as_ptr(), 1, r.as_ptr()), None);
-        bat.error("NULL: fmi2SetInteger", (b.set_integer)(n, vr.as_ptr(), 1, i.as_ptr()), None);
-        bat.error("NULL: fmi2SetBoolean", (b.set_boolean)(n, vr.as_ptr(), 1, i.as_ptr()), None);
-        bat.error("NULL: fmi2SetString", (b.set_string)(n, vr.as_ptr(), 1, s.as_ptr()), None);
+        bat.error(
+            "NULL: fmi2GetReal",
+            (b.get_real)(n, vr.as_ptr(), 1, r.as_mut_ptr()),
+            None,
+        );
+        bat.error(
+            "NULL: fmi2GetInteger",
+            (b.get_integer)(n, vr.as_ptr(), 1, i.as_mut_ptr()),
+            None,
+        );
+        bat.error(
+            "NULL: fmi2GetBoolean",
+            (b.get_boolean)(n, vr.as_ptr(), 1, i.as_mut_ptr()),
+            None,
+        );
+        bat.error(
+            "NULL: fmi2GetString",
+            (b.get_string)(n, vr.as_ptr(), 1, s.as_mut_ptr()),
+            None,
+        );
+        bat.error(
+            "NULL: fmi2SetReal",
+            (b.set_real)(n, vr.as_ptr(), 1, r.as_ptr()),
+            None,
+        );
+        bat.error(
+            "NULL: fmi2SetInteger",
+            (b.set_integer)(n, vr.as_ptr(), 1, i.as_ptr()),
+            None,
+        );
+        bat.error(
+            "NULL: fmi2SetBoolean",
+            (b.set_boolean)(n, vr.as_ptr(), 1, i.as_ptr()),
+            None,
+        );
+        bat.error(
+            "NULL: fmi2SetString",
+            (b.set_string)(n, vr.as_ptr(), 1, s.as_ptr()),
+            None,
+        );
         bat.error("NULL: fmi2GetFMUstate", (b.get_fmu_state)(n, &mut st), None);
         bat.error("NULL: fmi2SetFMUstate", (b.set_fmu_state)(n, st), None);
         bat.error("NULL: fmi2FreeFMUstate", (b.free_fmu_state)(n, &mut st), None);
-        bat.error("NULL: fmi2SerializedFMUstateSize", (b.serialized_fmu_state_size)(n, st, &mut size), None);
-        bat.error("NULL: fmi2SerializeFMUstate", (b.serialize_fmu_state)(n, st, buf.as_mut_ptr(), 16), None);
-        bat.error("NULL: fmi2DeSerializeFMUstate", (b.deserialize_fmu_state)(n, buf.as_ptr(), 16, &mut st), None);
+        bat.error(
+            "NULL: fmi2SerializedFMUstateSize",
+            (b.serialized_fmu_state_size)(n, st, &mut size),
+            None,
+        );
+        bat.error(
+            "NULL: fmi2SerializeFMUstate",
+            (b.serialize_fmu_state)(n, st, buf.as_mut_ptr(), 16),
+            None,
+        );
+        bat.error(
+            "NULL: fmi2DeSerializeFMUstate",
+            (b.deserialize_fmu_state)(n, buf.as_ptr(), 16, &mut st),
+            None,
+        );
         bat.error(
             "NULL: fmi2GetDirectionalDerivative",
             (b.get_directional_derivative)(n, vr.as_ptr(), 1, vr.as_ptr(), 1, r.as_ptr(), r.as_mut_ptr()),
@@ -415,17 +500,37 @@ fn null_instance_cases(b: &Binding, bat: &mut Battery) {
         bat.error("NULL: fmi2DoStep", (b.do_step)(n, 0.0, 1e-3, 0), None);
         bat.error("NULL: fmi2CancelStep", (b.cancel_step)(n), None);
         bat.error("NULL: fmi2GetStatus", (b.get_status)(n, 0, &mut status), None);
-        bat.error("NULL: fmi2GetRealStatus", (b.get_real_status)(n, 2, r.as_mut_ptr()), None);
-        bat.error("NULL: fmi2GetIntegerStatus", (b.get_integer_status)(n, 0, i.as_mut_ptr()), None);
-        bat.error("NULL: fmi2GetBooleanStatus", (b.get_boolean_status)(n, 3, i.as_mut_ptr()), None);
-        bat.error("NULL: fmi2GetStringStatus", (b.get_string_status)(n, 0, s.as_mut_ptr()), None);
+        bat.error(
+            "NULL: fmi2GetRealStatus",
+            (b.get_real_status)(n, 2, r.as_mut_ptr()),
+            None,
+        );
+        bat.error(
+            "NULL: fmi2GetIntegerStatus",
+            (b.get_integer_status)(n, 0, i.as_mut_ptr()),
+            None,
+        );
+        bat.error(
+            "NULL: fmi2GetBooleanStatus",
+            (b.get_boolean_status)(n, 3, i.as_mut_ptr()),
+            None,
+        );
+        bat.error(
+            "NULL: fmi2GetStringStatus",
+            (b.get_string_status)(n, 0, s.as_mut_ptr()),
+            None,
+        );
         (b.free_instance)(n);
         bat.cases += 1; // fmi2FreeInstance(NULL) returned
-        // A pointer that is not an instance of this FMU (a stack word) is refused, not dereferenced
-        // beyond its tag.
+                        // A pointer that is not an instance of this FMU (a stack word) is refused, not dereferenced
+                        // beyond its tag.
         let mut word = [0u64; 64];
         let fake: fmi2Component = word.as_mut_ptr().cast();
-        bat.error("foreign pointer: fmi2DoStep", (b.do_step)(fake, 0.0, 1e-3, 0), None);
+        bat.error(
+            "foreign pointer: fmi2DoStep",
+            (b.do_step)(fake, 0.0, 1e-3, 0),
+            None,
+        );
         bat.error("foreign pointer: fmi2Terminate", (b.terminate)(fake), None);
         (b.free_instance)(fake);
         bat.cases += 1;
@@ -442,7 +547,11 @@ fn null_instance_cases(b: &Binding, bat: &mut Battery) {
 fn instantiate_cases(u: &UnitFiles, b: &Binding, bat: &mut Battery) {
     let res = file_uri(&u.resources());
     for (what, guid, fmu_type) in [
-        ("fmi2Instantiate with a wrong GUID", "{00000000-0000-0000-0000-000000000000}", FMI2_CO_SIMULATION),
+        (
+            "fmi2Instantiate with a wrong GUID",
+            "{00000000-0000-0000-0000-000000000000}",
+            FMI2_CO_SIMULATION,
+        ),
         ("fmi2Instantiate as Model Exchange", u.md.guid.as_str(), 0),
         ("fmi2Instantiate with fmuType 7", u.md.guid.as_str(), 7),
     ] {
@@ -458,27 +567,61 @@ fn instantiate_cases(u: &UnitFiles, b: &Binding, bat: &mut Battery) {
     unsafe {
         let name = CString::new("x").unwrap();
         let guid = CString::new(u.md.guid.as_str()).unwrap();
-        let c = (b.instantiate)(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), std::ptr::null(), std::ptr::null(), 0, 0);
+        let c = (b.instantiate)(
+            name.as_ptr(),
+            FMI2_CO_SIMULATION,
+            guid.as_ptr(),
+            std::ptr::null(),
+            std::ptr::null(),
+            0,
+            0,
+        );
         bat.cases += 1;
         if !c.is_null() {
-            bat.failures.push("fmi2Instantiate with NULL callbacks returned an instance".into());
+            bat.failures
+                .push("fmi2Instantiate with NULL callbacks returned an instance".into());
             (b.free_instance)(c);
         }
         let sink = Box::<Sink>::default();
         let cb = callbacks(&sink);
-        let c = (b.instantiate)(name.as_ptr(), FMI2_CO_SIMULATION, std::ptr::null(), std::ptr::null(), &cb, 0, 0);
+        let c = (b.instantiate)(
+            name.as_ptr(),
+            FMI2_CO_SIMULATION,
+            std::ptr::null(),
+            std::ptr::null(),
+            &cb,
+            0,
+            0,
+        );
         bat.cases += 1;
         if !c.is_null() {
-            bat.failures.push("fmi2Instantiate with a NULL GUID returned an instance".into());
+            bat.failures
+                .push("fmi2Instantiate with a NULL GUID returned an instance".into());
             (b.free_instance)(c);
         }
         // NULL instance name is tolerated or refused, never a crash.
-        let c = (b.instantiate)(std::ptr::null(), FMI2_CO_SIMULATION, guid.as_ptr(), std::ptr::null(), &cb, 0, 0);
+        let c = (b.instantiate)(
+            std::ptr::null(),
+            FMI2_CO_SIMULATION,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &cb,
+            0,
+            0,
+        );
         bat.cases += 1;
         (b.free_instance)(c);
         // A resource location that is no URI.
         let bad = CString::new("not a uri \u{1}").unwrap();
-        let c = (b.instantiate)(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), bad.as_ptr(), &cb, 0, 0);
+        let c = (b.instantiate)(
+            name.as_ptr(),
+            FMI2_CO_SIMULATION,
+            guid.as_ptr(),
+            bad.as_ptr(),
+            &cb,
+            0,
+            0,
+        );
         bat.cases += 1;
         (b.free_instance)(c);
     }
@@ -488,10 +631,22 @@ fn instantiate_cases(u: &UnitFiles, b: &Binding, bat: &mut Battery) {
 fn state_cases(u: &UnitFiles, i: &Inst, p: &Phases, bat: &mut Battery) {
     let t0 = u.start();
     let h = u.step();
-    let input = u.vars(Causality::Input, "Real").first().map(|v| v.value_reference);
-    let output = u.vars(Causality::Output, "Real").first().map(|v| v.value_reference);
+    let input = u
+        .vars(Causality::Input, "Real")
+        .first()
+        .map(|v| v.value_reference);
+    let output = u
+        .vars(Causality::Output, "Real")
+        .first()
+        .map(|v| v.value_reference);
     let restore = |s: fmi2FMUstate| {
-        assert_eq!(i.set_state(s), OK, "{}: restoring a snapshot failed: {:?}", u.id, i.drain());
+        assert_eq!(
+            i.set_state(s),
+            OK,
+            "{}: restoring a snapshot failed: {:?}",
+            u.id,
+            i.drain()
+        );
         i.drain();
     };
     restore(p.instantiated);
@@ -502,17 +657,37 @@ fn state_cases(u: &UnitFiles, i: &Inst, p: &Phases, bat: &mut Battery) {
     bat.error("instantiated: fmi2ExitInitializationMode", i.exit(), Some(i));
     if let Some(o) = output {
         restore(p.instantiated);
-        bat.error("instantiated: fmi2GetReal of an output", i.get_real(&[o]).0, Some(i));
+        bat.error(
+            "instantiated: fmi2GetReal of an output",
+            i.get_real(&[o]).0,
+            Some(i),
+        );
     }
     restore(p.instantiated);
-    bat.error("instantiated: fmi2SetupExperiment with NaN start", i.setup(f64::NAN, None), Some(i));
+    bat.error(
+        "instantiated: fmi2SetupExperiment with NaN start",
+        i.setup(f64::NAN, None),
+        Some(i),
+    );
     restore(p.instantiated);
-    bat.error("instantiated: fmi2SetupExperiment with stop < start", i.setup(1.0, Some(0.5)), Some(i));
+    bat.error(
+        "instantiated: fmi2SetupExperiment with stop < start",
+        i.setup(1.0, Some(0.5)),
+        Some(i),
+    );
 
     restore(p.init_mode);
-    bat.error("initialization mode: fmi2SetupExperiment", i.setup(t0, None), Some(i));
+    bat.error(
+        "initialization mode: fmi2SetupExperiment",
+        i.setup(t0, None),
+        Some(i),
+    );
     restore(p.init_mode);
-    bat.error("initialization mode: fmi2EnterInitializationMode", i.enter(), Some(i));
+    bat.error(
+        "initialization mode: fmi2EnterInitializationMode",
+        i.enter(),
+        Some(i),
+    );
     restore(p.init_mode);
     bat.error("initialization mode: fmi2DoStep", i.step(t0, h), Some(i));
     restore(p.init_mode);
@@ -536,7 +711,11 @@ fn state_cases(u: &UnitFiles, i: &Inst, p: &Phases, bat: &mut Battery) {
     for base in ["Real", "Integer", "Boolean", "String"] {
         if let Some(v) = u.vars(Causality::Output, base).first() {
             restore(p.stepping);
-            bat.error(&format!("step complete: set {base} output '{}'", v.name), set_start(i, v), Some(i));
+            bat.error(
+                &format!("step complete: set {base} output '{}'", v.name),
+                set_start(i, v),
+                Some(i),
+            );
         }
     }
 
@@ -548,7 +727,11 @@ fn state_cases(u: &UnitFiles, i: &Inst, p: &Phases, bat: &mut Battery) {
     bat.error("terminated: fmi2ExitInitializationMode", i.exit(), Some(i));
     if let Some(r) = input {
         restore(p.terminated);
-        bat.error("terminated: fmi2SetReal of an input", i.set_real(&[r], &[0.0]), Some(i));
+        bat.error(
+            "terminated: fmi2SetReal of an input",
+            i.set_real(&[r], &[0.0]),
+            Some(i),
+        );
     }
 
     // The error state: only free, reset, state restore (and getters) are accepted.
@@ -565,11 +748,16 @@ fn state_cases(u: &UnitFiles, i: &Inst, p: &Phases, bat: &mut Battery) {
     let (s, st) = i.get_state();
     bat.error("error: fmi2GetFMUstate", s, Some(i));
     if !st.is_null() {
-        bat.failures.push("error: fmi2GetFMUstate returned a state".into());
+        bat.failures
+            .push("error: fmi2GetFMUstate returned a state".into());
     }
     if let Some(r) = input {
         into_error();
-        bat.error("error: fmi2SetReal of an input", i.set_real(&[r], &[0.0]), Some(i));
+        bat.error(
+            "error: fmi2SetReal of an input",
+            i.set_real(&[r], &[0.0]),
+            Some(i),
+        );
     }
     into_error();
     bat.error("error: fmi2EnterInitializationMode", i.enter(), Some(i));
@@ -577,7 +765,8 @@ fn state_cases(u: &UnitFiles, i: &Inst, p: &Phases, bat: &mut Battery) {
     let s = unsafe { (i.b.reset)(i.c) };
     bat.cases += 1;
     if s != OK {
-        bat.failures.push(format!("error: fmi2Reset answered {s}, expected fmi2OK"));
+        bat.failures
+            .push(format!("error: fmi2Reset answered {s}, expected fmi2OK"));
     }
     i.drain();
 
@@ -602,17 +791,37 @@ fn state_cases(u: &UnitFiles, i: &Inst, p: &Phases, bat: &mut Battery) {
         );
         restore(p.stepping);
         let mut st: fmi2Status = 0;
-        bat.error("fmi2GetStatus(fmi2DoStepStatus)", (i.b.get_status)(i.c, 0, &mut st), Some(i));
+        bat.error(
+            "fmi2GetStatus(fmi2DoStepStatus)",
+            (i.b.get_status)(i.c, 0, &mut st),
+            Some(i),
+        );
         restore(p.stepping);
-        bat.error("fmi2GetRealStatus(kind 99)", (i.b.get_real_status)(i.c, 99, r.as_mut_ptr()), Some(i));
+        bat.error(
+            "fmi2GetRealStatus(kind 99)",
+            (i.b.get_real_status)(i.c, 99, r.as_mut_ptr()),
+            Some(i),
+        );
         // FMU-state misuse.
         restore(p.stepping);
-        bat.error("fmi2GetFMUstate(NULL)", (i.b.get_fmu_state)(i.c, std::ptr::null_mut()), Some(i));
+        bat.error(
+            "fmi2GetFMUstate(NULL)",
+            (i.b.get_fmu_state)(i.c, std::ptr::null_mut()),
+            Some(i),
+        );
         restore(p.stepping);
-        bat.error("fmi2SetFMUstate(NULL)", (i.b.set_fmu_state)(i.c, std::ptr::null_mut()), Some(i));
+        bat.error(
+            "fmi2SetFMUstate(NULL)",
+            (i.b.set_fmu_state)(i.c, std::ptr::null_mut()),
+            Some(i),
+        );
         restore(p.stepping);
         let mut word = [0u64; 64];
-        bat.error("fmi2SetFMUstate(foreign pointer)", (i.b.set_fmu_state)(i.c, word.as_mut_ptr().cast()), Some(i));
+        bat.error(
+            "fmi2SetFMUstate(foreign pointer)",
+            (i.b.set_fmu_state)(i.c, word.as_mut_ptr().cast()),
+            Some(i),
+        );
         restore(p.stepping);
         let garbage: Vec<c_char> = (0..256).map(|k| (k * 37 % 251) as c_char).collect();
         let mut st: fmi2FMUstate = std::ptr::null_mut();
@@ -656,7 +865,11 @@ fn state_cases(u: &UnitFiles, i: &Inst, p: &Phases, bat: &mut Battery) {
         bat.any("fmi2SetDebugLogging(unknown category)", s, i);
         let cats = [std::ptr::null::<c_char>()];
         restore(p.stepping);
-        bat.error("fmi2SetDebugLogging(NULL category)", (i.b.set_debug_logging)(i.c, 1, 1, cats.as_ptr()), Some(i));
+        bat.error(
+            "fmi2SetDebugLogging(NULL category)",
+            (i.b.set_debug_logging)(i.c, 1, 1, cats.as_ptr()),
+            Some(i),
+        );
     }
 }
 
@@ -668,7 +881,9 @@ fn set_start(i: &Inst, v: &railcosim::fmi2::ScalarVariable) -> fmi2Status {
         VariableKind::Integer(x) => i.set_integer(&vr, &[x.start.unwrap_or(0)]),
         VariableKind::Enumeration(x) => i.set_integer(&vr, &[x.start.unwrap_or(1)]),
         VariableKind::Boolean(x) => i.set_boolean(&vr, &[i32::from(x.start.unwrap_or(false))]),
-        VariableKind::String(x) => i.set_string(v.value_reference, x.start.clone().unwrap_or_default().as_bytes()),
+        VariableKind::String(x) => {
+            i.set_string(v.value_reference, x.start.clone().unwrap_or_default().as_bytes())
+        }
     }
 }
 
@@ -678,9 +893,16 @@ fn reference_cases(u: &UnitFiles, i: &Inst, p: &Phases, bat: &mut Battery) {
         assert_eq!(i.set_state(p.stepping), OK);
         i.drain();
     };
-    let max_vr = u.md.model_variables.iter().map(|v| v.value_reference).max().unwrap_or(0);
+    let max_vr =
+        u.md.model_variables
+            .iter()
+            .map(|v| v.value_reference)
+            .max()
+            .unwrap_or(0);
     let known = |base: &str, vr: u32| {
-        u.md.model_variables.iter().any(|v| kind_name(&v.kind) == base && v.value_reference == vr)
+        u.md.model_variables
+            .iter()
+            .any(|v| kind_name(&v.kind) == base && v.value_reference == vr)
     };
     for unknown in [max_vr + 1, max_vr + 1000, u32::MAX] {
         let vr = [unknown];
@@ -689,23 +911,55 @@ fn reference_cases(u: &UnitFiles, i: &Inst, p: &Phases, bat: &mut Battery) {
         let mut s = [std::ptr::null::<c_char>()];
         unsafe {
             restore();
-            bat.error(&format!("fmi2GetReal vr {unknown}"), (i.b.get_real)(i.c, vr.as_ptr(), 1, r.as_mut_ptr()), Some(i));
+            bat.error(
+                &format!("fmi2GetReal vr {unknown}"),
+                (i.b.get_real)(i.c, vr.as_ptr(), 1, r.as_mut_ptr()),
+                Some(i),
+            );
             restore();
-            bat.error(&format!("fmi2SetReal vr {unknown}"), (i.b.set_real)(i.c, vr.as_ptr(), 1, r.as_ptr()), Some(i));
+            bat.error(
+                &format!("fmi2SetReal vr {unknown}"),
+                (i.b.set_real)(i.c, vr.as_ptr(), 1, r.as_ptr()),
+                Some(i),
+            );
             restore();
-            bat.error(&format!("fmi2GetInteger vr {unknown}"), (i.b.get_integer)(i.c, vr.as_ptr(), 1, n.as_mut_ptr()), Some(i));
+            bat.error(
+                &format!("fmi2GetInteger vr {unknown}"),
+                (i.b.get_integer)(i.c, vr.as_ptr(), 1, n.as_mut_ptr()),
+                Some(i),
+            );
             restore();
-            bat.error(&format!("fmi2SetInteger vr {unknown}"), (i.b.set_integer)(i.c, vr.as_ptr(), 1, n.as_ptr()), Some(i));
+            bat.error(
+                &format!("fmi2SetInteger vr {unknown}"),
+                (i.b.set_integer)(i.c, vr.as_ptr(), 1, n.as_ptr()),
+                Some(i),
+            );
             restore();
-            bat.error(&format!("fmi2GetBoolean vr {unknown}"), (i.b.get_boolean)(i.c, vr.as_ptr(), 1, n.as_mut_ptr()), Some(i));
+            bat.error(
+                &format!("fmi2GetBoolean vr {unknown}"),
+                (i.b.get_boolean)(i.c, vr.as_ptr(), 1, n.as_mut_ptr()),
+                Some(i),
+            );
             restore();
-            bat.error(&format!("fmi2SetBoolean vr {unknown}"), (i.b.set_boolean)(i.c, vr.as_ptr(), 1, n.as_ptr()), Some(i));
+            bat.error(
+                &format!("fmi2SetBoolean vr {unknown}"),
+                (i.b.set_boolean)(i.c, vr.as_ptr(), 1, n.as_ptr()),
+                Some(i),
+            );
             restore();
-            bat.error(&format!("fmi2GetString vr {unknown}"), (i.b.get_string)(i.c, vr.as_ptr(), 1, s.as_mut_ptr()), Some(i));
+            bat.error(
+                &format!("fmi2GetString vr {unknown}"),
+                (i.b.get_string)(i.c, vr.as_ptr(), 1, s.as_mut_ptr()),
+                Some(i),
+            );
             let e = CString::new("").unwrap();
             let sv = [e.as_ptr()];
             restore();
-            bat.error(&format!("fmi2SetString vr {unknown}"), (i.b.set_string)(i.c, vr.as_ptr(), 1, sv.as_ptr()), Some(i));
+            bat.error(
+                &format!("fmi2SetString vr {unknown}"),
+                (i.b.set_string)(i.c, vr.as_ptr(), 1, sv.as_ptr()),
+                Some(i),
+            );
         }
     }
     // A call of one type on a variable of another type (where the vr is not also of that type).
@@ -717,16 +971,28 @@ fn reference_cases(u: &UnitFiles, i: &Inst, p: &Phases, bat: &mut Battery) {
         unsafe {
             if base != "Real" && !known("Real", v.value_reference) {
                 restore();
-                bat.error(&format!("fmi2GetReal on {base} '{}'", v.name), (i.b.get_real)(i.c, vr.as_ptr(), 1, r.as_mut_ptr()), Some(i));
+                bat.error(
+                    &format!("fmi2GetReal on {base} '{}'", v.name),
+                    (i.b.get_real)(i.c, vr.as_ptr(), 1, r.as_mut_ptr()),
+                    Some(i),
+                );
             }
             if base != "Integer" && !known("Integer", v.value_reference) {
                 restore();
-                bat.error(&format!("fmi2GetInteger on {base} '{}'", v.name), (i.b.get_integer)(i.c, vr.as_ptr(), 1, n.as_mut_ptr()), Some(i));
+                bat.error(
+                    &format!("fmi2GetInteger on {base} '{}'", v.name),
+                    (i.b.get_integer)(i.c, vr.as_ptr(), 1, n.as_mut_ptr()),
+                    Some(i),
+                );
             }
         }
         if base != "Real" && v.causality == Causality::Input {
             restore();
-            bat.error(&format!("fmi2SetReal on {base} input '{}'", v.name), i.set_real(&vr, &[0.0]), Some(i));
+            bat.error(
+                &format!("fmi2SetReal on {base} input '{}'", v.name),
+                i.set_real(&vr, &[0.0]),
+                Some(i),
+            );
         }
     }
     // NULL arrays with nvr > 0; nvr = 0 with NULL arrays is fine.
@@ -734,9 +1000,17 @@ fn reference_cases(u: &UnitFiles, i: &Inst, p: &Phases, bat: &mut Battery) {
         let vr = [v.value_reference];
         unsafe {
             restore();
-            bat.error("fmi2GetReal with NULL values", (i.b.get_real)(i.c, vr.as_ptr(), 1, std::ptr::null_mut()), Some(i));
+            bat.error(
+                "fmi2GetReal with NULL values",
+                (i.b.get_real)(i.c, vr.as_ptr(), 1, std::ptr::null_mut()),
+                Some(i),
+            );
             restore();
-            bat.error("fmi2GetReal with NULL vr", (i.b.get_real)(i.c, std::ptr::null(), 1, [0.0].as_mut_ptr()), Some(i));
+            bat.error(
+                "fmi2GetReal with NULL vr",
+                (i.b.get_real)(i.c, std::ptr::null(), 1, [0.0].as_mut_ptr()),
+                Some(i),
+            );
             restore();
             let s = (i.b.get_real)(i.c, std::ptr::null(), 0, std::ptr::null_mut());
             bat.any("fmi2GetReal with nvr = 0", s, i);
@@ -746,13 +1020,25 @@ fn reference_cases(u: &UnitFiles, i: &Inst, p: &Phases, bat: &mut Battery) {
     if let Some(v) = u.vars(Causality::Input, "Real").first() {
         restore();
         let r = v.value_reference;
-        bat.any("fmi2SetReal with a duplicated input vr", i.set_real(&[r, r, r], &[0.0, 0.0, 0.0]), i);
+        bat.any(
+            "fmi2SetReal with a duplicated input vr",
+            i.set_real(&[r, r, r], &[0.0, 0.0, 0.0]),
+            i,
+        );
     }
     // A String setter with a value that is not UTF-8 and one with NULL.
-    if let Some(v) = u.md.model_variables.iter().find(|v| kind_name(&v.kind) == "String" && v.causality == Causality::Parameter) {
+    if let Some(v) =
+        u.md.model_variables
+            .iter()
+            .find(|v| kind_name(&v.kind) == "String" && v.causality == Causality::Parameter)
+    {
         assert_eq!(i.set_state(p.init_mode), OK);
         i.drain();
-        bat.any(&format!("fmi2SetString '{}' not UTF-8", v.name), i.set_string(v.value_reference, b"\xff\xfe"), i);
+        bat.any(
+            &format!("fmi2SetString '{}' not UTF-8", v.name),
+            i.set_string(v.value_reference, b"\xff\xfe"),
+            i,
+        );
         assert_eq!(i.set_state(p.init_mode), OK);
         i.drain();
         let vr = [v.value_reference];
@@ -766,14 +1052,22 @@ fn reference_cases(u: &UnitFiles, i: &Inst, p: &Phases, bat: &mut Battery) {
 /// fails or yields finite outputs.
 fn input_cases(u: &UnitFiles, i: &Inst, p: &Phases, bat: &mut Battery) {
     let t0 = u.start();
-    for v in u.md.model_variables.iter().filter(|v| v.causality == Causality::Input) {
+    for v in
+        u.md.model_variables
+            .iter()
+            .filter(|v| v.causality == Causality::Input)
+    {
         let vr = [v.value_reference];
         match &v.kind {
             VariableKind::Real(_) => {
                 for x in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
                     assert_eq!(i.set_state(p.stepping), OK);
                     i.drain();
-                    bat.error(&format!("input '{}' = {x}", v.name), i.set_real(&vr, &[x]), Some(i));
+                    bat.error(
+                        &format!("input '{}' = {x}", v.name),
+                        i.set_real(&vr, &[x]),
+                        Some(i),
+                    );
                 }
                 for x in [1e300, -1e300] {
                     assert_eq!(i.set_state(p.stepping), OK);
@@ -812,7 +1106,11 @@ fn input_cases(u: &UnitFiles, i: &Inst, p: &Phases, bat: &mut Battery) {
         }
     }
     // All Real inputs absurd at once.
-    let all: Vec<u32> = u.vars(Causality::Input, "Real").iter().map(|v| v.value_reference).collect();
+    let all: Vec<u32> = u
+        .vars(Causality::Input, "Real")
+        .iter()
+        .map(|v| v.value_reference)
+        .collect();
     if !all.is_empty() {
         for x in [1e300, -1e300, 1e30] {
             assert_eq!(i.set_state(p.stepping), OK);
@@ -853,7 +1151,11 @@ fn step_cases(u: &UnitFiles, b: &Binding, i: &Inst, p: &Phases, bat: &mut Batter
     i.drain();
     assert_eq!(i.step(t0, h), OK, "{}: {:?}", u.id, i.drain());
     assert_eq!(i.step(t0 + h, h), OK, "{}: {:?}", u.id, i.drain());
-    bat.error("fmi2DoStep back to the previous point", i.step(t0 + h, h), Some(i));
+    bat.error(
+        "fmi2DoStep back to the previous point",
+        i.step(t0 + h, h),
+        Some(i),
+    );
     // Past the stop time.
     let stop = t0 + 2.0 * h;
     let s = started(u, b, Some(stop));
@@ -861,7 +1163,11 @@ fn step_cases(u: &UnitFiles, b: &Binding, i: &Inst, p: &Phases, bat: &mut Batter
     let s = started(u, b, Some(stop));
     assert_eq!(s.step(t0, h), OK);
     assert_eq!(s.step(t0 + h, h), OK);
-    bat.error("fmi2DoStep after reaching the stop time", s.step(stop, h), Some(&s));
+    bat.error(
+        "fmi2DoStep after reaching the stop time",
+        s.step(stop, h),
+        Some(&s),
+    );
     bat.cases += 1; // fmi2FreeInstance of an instance in the error state, on drop
 }
 
@@ -869,24 +1175,48 @@ fn step_cases(u: &UnitFiles, b: &Binding, i: &Inst, p: &Phases, bat: &mut Batter
 /// refused by fmi2ExitInitializationMode with a reason, or accepted with finite outputs.
 fn parameter_cases(u: &UnitFiles, i: &Inst, p: &Phases, bat: &mut Battery) {
     let t0 = u.start();
-    for v in u.md.model_variables.iter().filter(|v| v.causality == Causality::Parameter) {
+    for v in
+        u.md.model_variables
+            .iter()
+            .filter(|v| v.causality == Causality::Parameter)
+    {
         let vr = [v.value_reference];
         let mut tries: Vec<(String, Box<dyn Fn() -> fmi2Status + '_>, bool)> = Vec::new();
         match &v.kind {
             VariableKind::Real(r) => {
                 tries.push(("NaN".into(), Box::new(move || i.set_real(&vr, &[f64::NAN])), true));
-                tries.push(("-inf".into(), Box::new(move || i.set_real(&vr, &[f64::NEG_INFINITY])), true));
+                tries.push((
+                    "-inf".into(),
+                    Box::new(move || i.set_real(&vr, &[f64::NEG_INFINITY])),
+                    true,
+                ));
                 if let Some(lo) = r.min {
                     let below = if lo == 0.0 { -1.0 } else { lo - lo.abs().max(1.0) };
-                    tries.push((format!("min - 1 ({below})"), Box::new(move || i.set_real(&vr, &[below])), true));
-                    tries.push((format!("min ({lo})"), Box::new(move || i.set_real(&vr, &[lo])), false));
+                    tries.push((
+                        format!("min - 1 ({below})"),
+                        Box::new(move || i.set_real(&vr, &[below])),
+                        true,
+                    ));
+                    tries.push((
+                        format!("min ({lo})"),
+                        Box::new(move || i.set_real(&vr, &[lo])),
+                        false,
+                    ));
                 }
                 if let Some(hi) = r.max {
                     let above = hi + hi.abs().max(1.0);
-                    tries.push((format!("max + 1 ({above})"), Box::new(move || i.set_real(&vr, &[above])), true));
+                    tries.push((
+                        format!("max + 1 ({above})"),
+                        Box::new(move || i.set_real(&vr, &[above])),
+                        true,
+                    ));
                 }
                 if r.min.is_none() {
-                    tries.push(("-1e300".into(), Box::new(move || i.set_real(&vr, &[-1e300])), false));
+                    tries.push((
+                        "-1e300".into(),
+                        Box::new(move || i.set_real(&vr, &[-1e300])),
+                        false,
+                    ));
                 }
                 if r.max.is_none() {
                     tries.push(("1e300".into(), Box::new(move || i.set_real(&vr, &[1e300])), false));
@@ -894,21 +1224,50 @@ fn parameter_cases(u: &UnitFiles, i: &Inst, p: &Phases, bat: &mut Battery) {
             }
             VariableKind::Integer(x) => {
                 if let Some(lo) = x.min.filter(|&m| m > i32::MIN) {
-                    tries.push((format!("min - 1 ({})", lo - 1), Box::new(move || i.set_integer(&vr, &[lo - 1])), true));
-                    tries.push((format!("min ({lo})"), Box::new(move || i.set_integer(&vr, &[lo])), false));
+                    tries.push((
+                        format!("min - 1 ({})", lo - 1),
+                        Box::new(move || i.set_integer(&vr, &[lo - 1])),
+                        true,
+                    ));
+                    tries.push((
+                        format!("min ({lo})"),
+                        Box::new(move || i.set_integer(&vr, &[lo])),
+                        false,
+                    ));
                 }
                 if let Some(hi) = x.max.filter(|&m| m < i32::MAX) {
-                    tries.push((format!("max + 1 ({})", hi + 1), Box::new(move || i.set_integer(&vr, &[hi + 1])), true));
-                    tries.push((format!("max ({hi})"), Box::new(move || i.set_integer(&vr, &[hi])), false));
+                    tries.push((
+                        format!("max + 1 ({})", hi + 1),
+                        Box::new(move || i.set_integer(&vr, &[hi + 1])),
+                        true,
+                    ));
+                    tries.push((
+                        format!("max ({hi})"),
+                        Box::new(move || i.set_integer(&vr, &[hi])),
+                        false,
+                    ));
                 }
                 if x.min.is_none() {
-                    tries.push(("i32::MIN".into(), Box::new(move || i.set_integer(&vr, &[i32::MIN])), false));
+                    tries.push((
+                        "i32::MIN".into(),
+                        Box::new(move || i.set_integer(&vr, &[i32::MIN])),
+                        false,
+                    ));
                 }
             }
             VariableKind::String(_) => {
                 let r = v.value_reference;
-                for text in ["", "garbage \u{1}§ \"'<>", "/no/such/file.csv", "../../../../etc/passwd"] {
-                    tries.push((format!("{text:?}"), Box::new(move || i.set_string(r, text.as_bytes())), false));
+                for text in [
+                    "",
+                    "garbage \u{1}§ \"'<>",
+                    "/no/such/file.csv",
+                    "../../../../etc/passwd",
+                ] {
+                    tries.push((
+                        format!("{text:?}"),
+                        Box::new(move || i.set_string(r, text.as_bytes())),
+                        false,
+                    ));
                 }
             }
             VariableKind::Boolean(_) | VariableKind::Enumeration(_) => {}
@@ -973,12 +1332,16 @@ fn resource_case(u: &UnitFiles, b: &Binding, what: &str, uri: Option<&str>, bat:
     bat.cases += 1;
     if i.c.is_null() {
         if !i.drain().iter().any(|(s, _)| *s >= ERROR) {
-            bat.failures.push(format!("{what}: fmi2Instantiate answered NULL without a reason"));
+            bat.failures
+                .push(format!("{what}: fmi2Instantiate answered NULL without a reason"));
         }
         return;
     }
     i.drain();
-    for (name, s) in [("fmi2SetupExperiment", i.setup(u.start(), None)), ("fmi2EnterInitializationMode", i.enter())] {
+    for (name, s) in [
+        ("fmi2SetupExperiment", i.setup(u.start(), None)),
+        ("fmi2EnterInitializationMode", i.enter()),
+    ] {
         bat.any(&format!("{what}: {name}"), s, &i);
         if s != OK {
             return;
@@ -992,11 +1355,20 @@ fn resource_case(u: &UnitFiles, b: &Binding, what: &str, uri: Option<&str>, bat:
 }
 
 fn resource_cases(u: &UnitFiles, b: &Binding, bat: &mut Battery) {
-    let scratch = Path::new(env!("CARGO_TARGET_TMPDIR")).join("robustness-abi").join("resources").join(&u.id);
+    let scratch = Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join("robustness-abi")
+        .join("resources")
+        .join(&u.id);
     let _ = std::fs::remove_dir_all(&scratch);
     resource_case(u, b, "no resource location", None, bat);
     let missing = scratch.join("missing");
-    resource_case(u, b, "a resource folder that does not exist", Some(&file_uri(&missing)), bat);
+    resource_case(
+        u,
+        b,
+        "a resource folder that does not exist",
+        Some(&file_uri(&missing)),
+        bat,
+    );
     let originals = files(&u.resources());
     for (k, file) in originals.iter().enumerate() {
         let rel = file.strip_prefix(u.resources()).unwrap();
@@ -1010,11 +1382,21 @@ fn resource_cases(u: &UnitFiles, b: &Binding, bat: &mut Battery) {
                 "empty" => std::fs::write(&target, b"").unwrap(),
                 "truncated" => std::fs::write(&target, &bytes[..bytes.len() / 2]).unwrap(),
                 _ => {
-                    let junk: Vec<u8> = bytes.iter().enumerate().map(|(n, b)| b ^ (n as u8).wrapping_mul(151) ^ 0x5a).collect();
+                    let junk: Vec<u8> = bytes
+                        .iter()
+                        .enumerate()
+                        .map(|(n, b)| b ^ (n as u8).wrapping_mul(151) ^ 0x5a)
+                        .collect();
                     std::fs::write(&target, junk).unwrap();
                 }
             }
-            resource_case(u, b, &format!("resource {} {variant}", rel.display()), Some(&file_uri(&dir)), bat);
+            resource_case(
+                u,
+                b,
+                &format!("resource {} {variant}", rel.display()),
+                Some(&file_uri(&dir)),
+                bat,
+            );
         }
     }
     let _ = std::fs::remove_dir_all(&scratch);
@@ -1063,29 +1445,68 @@ fn misuse_battery_through_the_c_abi_of_every_unit() {
         };
         let t = Instant::now();
         state_cases(u, &i, &phases, &mut bat);
-        println!("{}: state_cases {:.2} s, {} cases so far", u.id, t.elapsed().as_secs_f64(), bat.cases);
+        println!(
+            "{}: state_cases {:.2} s, {} cases so far",
+            u.id,
+            t.elapsed().as_secs_f64(),
+            bat.cases
+        );
         let t = Instant::now();
         reference_cases(u, &i, &phases, &mut bat);
-        println!("{}: reference_cases {:.2} s, {} cases so far", u.id, t.elapsed().as_secs_f64(), bat.cases);
+        println!(
+            "{}: reference_cases {:.2} s, {} cases so far",
+            u.id,
+            t.elapsed().as_secs_f64(),
+            bat.cases
+        );
         let t = Instant::now();
         input_cases(u, &i, &phases, &mut bat);
-        println!("{}: input_cases {:.2} s, {} cases so far", u.id, t.elapsed().as_secs_f64(), bat.cases);
+        println!(
+            "{}: input_cases {:.2} s, {} cases so far",
+            u.id,
+            t.elapsed().as_secs_f64(),
+            bat.cases
+        );
         let t = Instant::now();
         step_cases(u, &b, &i, &phases, &mut bat);
-        println!("{}: step_cases {:.2} s, {} cases so far", u.id, t.elapsed().as_secs_f64(), bat.cases);
+        println!(
+            "{}: step_cases {:.2} s, {} cases so far",
+            u.id,
+            t.elapsed().as_secs_f64(),
+            bat.cases
+        );
         let t = Instant::now();
         parameter_cases(u, &i, &phases, &mut bat);
-        println!("{}: parameter_cases {:.2} s, {} cases so far", u.id, t.elapsed().as_secs_f64(), bat.cases);
-        for st in [phases.instantiated, phases.init_mode, phases.stepping, phases.terminated] {
+        println!(
+            "{}: parameter_cases {:.2} s, {} cases so far",
+            u.id,
+            t.elapsed().as_secs_f64(),
+            bat.cases
+        );
+        for st in [
+            phases.instantiated,
+            phases.init_mode,
+            phases.stepping,
+            phases.terminated,
+        ] {
             assert_eq!(i.free_state(st), OK);
         }
         let violations = std::mem::take(&mut *i.sink.violations.lock().unwrap());
-        bat.failures.extend(violations.into_iter().map(|v| format!("logging rule broken: {v}")));
+        bat.failures.extend(
+            violations
+                .into_iter()
+                .map(|v| format!("logging rule broken: {v}")),
+        );
         drop(i);
         bat.cases += 1; // freeing the instance after all of the above
         let t = Instant::now();
         resource_cases(u, &b, &mut bat);
-        println!("{}: resource_cases {:.2} s, {} cases so far", u.id, t.elapsed().as_secs_f64(), bat.cases);
+        println!(
+            "{}: resource_cases {:.2} s, {} cases so far",
+            u.id,
+            t.elapsed().as_secs_f64(),
+            bat.cases
+        );
 
         let line = format!(
             "{}: {} misuse cases, {} failures, {:.1} s",
@@ -1104,7 +1525,12 @@ fn misuse_battery_through_the_c_abi_of_every_unit() {
         "{}\n{} failures:\n{}",
         report.join("\n"),
         all_failures.len(),
-        all_failures.iter().take(60).cloned().collect::<Vec<_>>().join("\n")
+        all_failures
+            .iter()
+            .take(60)
+            .cloned()
+            .collect::<Vec<_>>()
+            .join("\n")
     );
 }
 
@@ -1166,7 +1592,9 @@ fn eight_instances_on_threads_match_running_them_one_by_one() {
     for u in units() {
         let b = Binding::load(&u.library()).unwrap();
         let began = Instant::now();
-        let sequential: Vec<Vec<u64>> = (0..THREADS).map(|k| run_instance(u, &b, k, THREAD_STEPS)).collect();
+        let sequential: Vec<Vec<u64>> = (0..THREADS)
+            .map(|k| run_instance(u, &b, k, THREAD_STEPS))
+            .collect();
         let t_seq = began.elapsed();
         let began = Instant::now();
         let concurrent: Vec<Vec<u64>> = std::thread::scope(|s| {
@@ -1180,11 +1608,26 @@ fn eight_instances_on_threads_match_running_them_one_by_one() {
         });
         let t_par = began.elapsed();
         for k in 0..THREADS {
-            assert!(sequential[k] == concurrent[k], "{}: instance {k} on a thread differs from its run alone", u.id);
+            assert!(
+                sequential[k] == concurrent[k],
+                "{}: instance {k} on a thread differs from its run alone",
+                u.id
+            );
         }
-        let nonzero = sequential[0].iter().filter(|&&x| f64::from_bits(x) != 0.0).count();
-        assert!(nonzero > 0, "{}: every output is zero: the comparison would be trivial", u.id);
-        assert!(sequential[0] != sequential[1], "{}: instances 0 and 1 should see different inputs", u.id);
+        let nonzero = sequential[0]
+            .iter()
+            .filter(|&&x| f64::from_bits(x) != 0.0)
+            .count();
+        assert!(
+            nonzero > 0,
+            "{}: every output is zero: the comparison would be trivial",
+            u.id
+        );
+        assert!(
+            sequential[0] != sequential[1],
+            "{}: instances 0 and 1 should see different inputs",
+            u.id
+        );
         println!(
             "{}: {THREADS} instances x {THREAD_STEPS} steps, {} output values each, bit-identical; one by one {:.2} s, on threads {:.2} s",
             u.id,
@@ -1209,9 +1652,17 @@ fn cycle(u: &UnitFiles, b: &Binding, steps: usize) {
     let mut size = 0usize;
     assert_eq!(unsafe { (b.serialized_fmu_state_size)(i.c, st, &mut size) }, OK);
     assert_eq!(i.free_state(st), OK);
-    let strings: Vec<u32> = u.md.model_variables.iter().filter(|v| kind_name(&v.kind) == "String").map(|v| v.value_reference).collect();
+    let strings: Vec<u32> =
+        u.md.model_variables
+            .iter()
+            .filter(|v| kind_name(&v.kind) == "String")
+            .map(|v| v.value_reference)
+            .collect();
     let mut out = vec![std::ptr::null::<c_char>(); strings.len()];
-    assert_eq!(unsafe { (b.get_string)(i.c, strings.as_ptr(), strings.len(), out.as_mut_ptr()) }, OK);
+    assert_eq!(
+        unsafe { (b.get_string)(i.c, strings.as_ptr(), strings.len(), out.as_mut_ptr()) },
+        OK
+    );
     // One error on the way out, so the error path is covered too.
     assert_eq!(i.step(t0, -1.0), ERROR);
     assert_eq!(unsafe { (b.reset)(i.c) }, OK);
@@ -1225,10 +1676,16 @@ const CYCLE_STEPS: usize = 5;
 /// `RAILCOSIM_LEAK_ROOT`.
 #[test]
 fn leak_cycles_child() {
-    let (Some(root), Some(id)) = (std::env::var_os("RAILCOSIM_LEAK_ROOT"), std::env::var_os("RAILCOSIM_LEAK_ID")) else {
+    let (Some(root), Some(id)) = (
+        std::env::var_os("RAILCOSIM_LEAK_ROOT"),
+        std::env::var_os("RAILCOSIM_LEAK_ID"),
+    ) else {
         return;
     };
-    let cycles: usize = std::env::var("RAILCOSIM_LEAK_CYCLES").ok().and_then(|c| c.parse().ok()).unwrap_or(VALGRIND_CYCLES);
+    let cycles: usize = std::env::var("RAILCOSIM_LEAK_CYCLES")
+        .ok()
+        .and_then(|c| c.parse().ok())
+        .unwrap_or(VALGRIND_CYCLES);
     let u = UnitFiles::from_root(&id.to_string_lossy(), Path::new(&root));
     let b = Binding::load(&u.library()).unwrap();
     for _ in 0..cycles {
@@ -1251,7 +1708,13 @@ fn definitely_lost(valgrind_stderr: &str) -> Option<u64> {
     }
     let line = valgrind_stderr.lines().find(|l| l.contains("definitely lost:"))?;
     let after = line.split("definitely lost:").nth(1)?;
-    let number: String = after.trim().split(' ').next()?.chars().filter(char::is_ascii_digit).collect();
+    let number: String = after
+        .trim()
+        .split(' ')
+        .next()?
+        .chars()
+        .filter(char::is_ascii_digit)
+        .collect();
     number.parse().ok()
 }
 
@@ -1259,8 +1722,14 @@ fn definitely_lost(valgrind_stderr: &str) -> Option<u64> {
 fn no_definitely_lost_bytes_under_valgrind() {
     // Serialised with the RSS test: collecting the children's output allocates in this process.
     let _guard = serial();
-    let have = Command::new("valgrind").arg("--version").output().is_ok_and(|o| o.status.success());
-    assert!(have, "valgrind is needed for this test (apt-get install valgrind)");
+    let have = Command::new("valgrind")
+        .arg("--version")
+        .output()
+        .is_ok_and(|o| o.status.success());
+    assert!(
+        have,
+        "valgrind is needed for this test (apt-get install valgrind)"
+    );
     let exe = std::env::current_exe().unwrap();
     // (unit, unload the library at the end?, cycles)
     let runs: Vec<(&UnitFiles, bool, usize)> = units()
@@ -1275,21 +1744,38 @@ fn no_definitely_lost_bytes_under_valgrind() {
                 s.spawn(move || {
                     let began = Instant::now();
                     let out = Command::new("valgrind")
-                        .args(["--leak-check=full", "--error-exitcode=3", "--errors-for-leak-kinds=definite"])
+                        .args([
+                            "--leak-check=full",
+                            "--error-exitcode=3",
+                            "--errors-for-leak-kinds=definite",
+                        ])
                         .arg(exe)
                         .args(["--exact", "leak_cycles_child", "--test-threads=1", "--nocapture"])
                         .env("RAILCOSIM_LEAK_ROOT", &u.root)
                         .env("RAILCOSIM_LEAK_ID", &u.id)
                         .env("RAILCOSIM_LEAK_CYCLES", cycles.to_string())
-                        .env(if unload { "RAILCOSIM_LEAK_UNLOAD" } else { "RAILCOSIM_LEAK_NO_UNLOAD" }, "1")
+                        .env(
+                            if unload {
+                                "RAILCOSIM_LEAK_UNLOAD"
+                            } else {
+                                "RAILCOSIM_LEAK_NO_UNLOAD"
+                            },
+                            "1",
+                        )
                         .output()
                         .unwrap();
                     let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
                     let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
                     let r = match (out.status.code(), definitely_lost(&stderr)) {
                         // With dlclose the known per-load loss makes valgrind exit 3; bounded below.
-                        (Some(0), Some(lost)) | (Some(3), Some(lost)) if stdout.contains("1 passed") && (unload || lost == 0) => Ok((lost, began.elapsed().as_secs_f64())),
-                        (code, lost) => Err(format!("exit {code:?}, definitely lost {lost:?}\n{stdout}\n{stderr}")),
+                        (Some(0), Some(lost)) | (Some(3), Some(lost))
+                            if stdout.contains("1 passed") && (unload || lost == 0) =>
+                        {
+                            Ok((lost, began.elapsed().as_secs_f64()))
+                        }
+                        (code, lost) => Err(format!(
+                            "exit {code:?}, definitely lost {lost:?}\n{stdout}\n{stderr}"
+                        )),
                     };
                     (u.id.clone(), unload, cycles, r)
                 })
@@ -1298,7 +1784,11 @@ fn no_definitely_lost_bytes_under_valgrind() {
         handles.into_iter().map(|h| h.join().unwrap()).collect()
     });
     for (id, unload, cycles, r) in &results {
-        let mode = if *unload { "then dlclose" } else { "library kept loaded" };
+        let mode = if *unload {
+            "then dlclose"
+        } else {
+            "library kept loaded"
+        };
         match r {
             Ok((lost, secs)) => println!(
                 "{id}: {cycles} cycles ({CYCLE_STEPS} steps each) under valgrind, {mode}: {lost} bytes definitely lost ({secs:.1} s)"

@@ -13,7 +13,15 @@ use std::time::{Duration, Instant};
 /// Starts a long windshield run (600 s of simulated time, every output recorded) writing `csv`.
 fn long_run(csv: &Path) -> Child {
     Command::new(common::railcosim_bin())
-        .args(["run", common::windshield().to_str().unwrap(), "--stop", "600", "-q", "-o", csv.to_str().unwrap()])
+        .args([
+            "run",
+            common::windshield().to_str().unwrap(),
+            "--stop",
+            "600",
+            "-q",
+            "-o",
+            csv.to_str().unwrap(),
+        ])
         .stdout(Stdio::null())
         .stderr(Stdio::piped())
         .spawn()
@@ -24,7 +32,10 @@ fn long_run(csv: &Path) -> Child {
 fn wait_for_rows(csv: &Path, extra: Duration) {
     let began = Instant::now();
     while began.elapsed() < Duration::from_secs(20) {
-        if std::fs::read(csv).map(|b| b.iter().filter(|&&c| c == b'\n').count() > 20).unwrap_or(false) {
+        if std::fs::read(csv)
+            .map(|b| b.iter().filter(|&&c| c == b'\n').count() > 20)
+            .unwrap_or(false)
+        {
             break;
         }
         std::thread::sleep(Duration::from_millis(20));
@@ -39,14 +50,24 @@ fn check_complete_rows(csv: &Path) -> (usize, f64) {
     assert!(text.ends_with('\n'), "torn last line: {:?}", text.lines().last());
     let mut reader = csv::ReaderBuilder::new().flexible(true).from_path(csv).unwrap();
     let columns = reader.headers().unwrap().len();
-    assert!(columns > 10, "expected every output recorded, got {columns} columns");
+    assert!(
+        columns > 10,
+        "expected every output recorded, got {columns} columns"
+    );
     let mut rows = 0;
     let mut last = f64::NEG_INFINITY;
     for (n, record) in reader.records().enumerate() {
         let record = record.unwrap();
-        assert_eq!(record.len(), columns, "row {n} has {} of {columns} fields", record.len());
+        assert_eq!(
+            record.len(),
+            columns,
+            "row {n} has {} of {columns} fields",
+            record.len()
+        );
         for field in record.iter() {
-            let x: f64 = field.parse().unwrap_or_else(|_| panic!("row {n}: {field:?} is no number"));
+            let x: f64 = field
+                .parse()
+                .unwrap_or_else(|_| panic!("row {n}: {field:?} is no number"));
             assert!(x.is_finite(), "row {n}: {field}");
         }
         let t: f64 = record[0].parse().unwrap();
@@ -65,7 +86,11 @@ fn a_run_killed_with_sigkill_leaves_only_complete_rows() {
     wait_for_rows(&csv, Duration::from_millis(1000));
     child.kill().unwrap();
     let status = child.wait().unwrap();
-    assert_eq!(status.signal(), Some(9), "the run should have been killed mid-way: {status:?}");
+    assert_eq!(
+        status.signal(),
+        Some(9),
+        "the run should have been killed mid-way: {status:?}"
+    );
     let (rows, last) = check_complete_rows(&csv);
     assert!(rows > 20, "only {rows} rows");
     println!("SIGKILL: {rows} complete rows up to t = {last} s, no torn line");
@@ -77,7 +102,10 @@ fn a_run_interrupted_with_sigint_leaves_only_complete_rows() {
     let csv = dir.join("interrupted.csv");
     let mut child = long_run(&csv);
     wait_for_rows(&csv, Duration::from_millis(1000));
-    let kill = Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap();
+    let kill = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
     assert!(kill.success());
     let began = Instant::now();
     let status = loop {
@@ -93,7 +121,11 @@ fn a_run_interrupted_with_sigint_leaves_only_complete_rows() {
     let (rows, last) = check_complete_rows(&csv);
     assert!(rows > 20, "only {rows} rows");
     // A clean stop: an ordinary exit (not death by the signal) with one line saying where.
-    assert_eq!(status.signal(), None, "ended by the signal instead of stopping: {status:?}");
+    assert_eq!(
+        status.signal(),
+        None,
+        "ended by the signal instead of stopping: {status:?}"
+    );
     assert_eq!(status.code(), Some(1), "{status:?}");
     let mut stderr = String::new();
     std::io::Read::read_to_string(&mut child.stderr.take().unwrap(), &mut stderr).unwrap();
@@ -106,5 +138,8 @@ fn a_run_interrupted_with_sigint_leaves_only_complete_rows() {
         .unwrap();
     // The CSV ends at the communication point the master names.
     assert!((said - last).abs() < 1e-9, "said t = {said}, last row t = {last}");
-    println!("SIGINT: exit {status:?}, {rows} complete rows up to t = {last} s, stderr: {}", stderr.trim());
+    println!(
+        "SIGINT: exit {status:?}, {rows} complete rows up to t = {last} s, stderr: {}",
+        stderr.trim()
+    );
 }

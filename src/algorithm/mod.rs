@@ -183,7 +183,14 @@ pub fn run(
     observer: &mut dyn Observer,
     progress: &mut dyn FnMut(u64, u64),
 ) -> Result<RunSummary, RunError> {
-    run_cancellable(resolved, algorithm, settings, observer, progress, &AtomicBool::new(false))
+    run_cancellable(
+        resolved,
+        algorithm,
+        settings,
+        observer,
+        progress,
+        &AtomicBool::new(false),
+    )
 }
 
 /// [`run`], stopping with [`RunError::Interrupted`] at the next communication point once `cancel`

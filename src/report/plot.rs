@@ -15,12 +15,25 @@ pub struct Line<'a> {
 }
 
 /// Write an SVG with the given lines; `scale` multiplies every y value (e.g. 1e3 for mm).
-pub fn lines(path: &Path, title: &str, x_label: &str, y_label: &str, lines: &[Line], scale: f64) -> Result<(), String> {
+pub fn lines(
+    path: &Path,
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    lines: &[Line],
+    scale: f64,
+) -> Result<(), String> {
     let finite = |v: &f64| v.is_finite();
     let xs = lines.iter().flat_map(|l| l.x.iter().copied().filter(finite));
-    let (x0, x1) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
-    let ys = lines.iter().flat_map(|l| l.y.iter().map(|v| v * scale).filter(finite));
-    let (mut y0, mut y1) = ys.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
+    let (x0, x1) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+        (a.min(v), b.max(v))
+    });
+    let ys = lines
+        .iter()
+        .flat_map(|l| l.y.iter().map(|v| v * scale).filter(finite));
+    let (mut y0, mut y1) = ys.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+        (a.min(v), b.max(v))
+    });
     if x0.partial_cmp(&x1) != Some(std::cmp::Ordering::Less) || !y0.is_finite() {
         return Err(format!("{}: nothing to plot", path.display()));
     }
@@ -41,11 +54,18 @@ pub fn lines(path: &Path, title: &str, x_label: &str, y_label: &str, lines: &[Li
         for (i, l) in lines.iter().enumerate() {
             let color = Palette99::pick(i).to_rgba();
             chart
-                .draw_series(LineSeries::new(l.x.iter().zip(l.y).map(|(&x, &y)| (x, y * scale)), color.stroke_width(1)))?
+                .draw_series(LineSeries::new(
+                    l.x.iter().zip(l.y).map(|(&x, &y)| (x, y * scale)),
+                    color.stroke_width(1),
+                ))?
                 .label(l.label.clone())
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
         }
-        chart.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw()?;
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()?;
         root.present()?;
         Ok(())
     };

@@ -44,8 +44,14 @@ impl ResultTable {
     /// Read a results CSV.
     pub fn read(path: &Path) -> Result<ResultTable, TableError> {
         let file = path.display().to_string();
-        let err = |message: String| TableError { file: file.clone(), message };
-        let mut rdr = csv::ReaderBuilder::new().trim(csv::Trim::All).from_path(path).map_err(|e| err(e.to_string()))?;
+        let err = |message: String| TableError {
+            file: file.clone(),
+            message,
+        };
+        let mut rdr = csv::ReaderBuilder::new()
+            .trim(csv::Trim::All)
+            .from_path(path)
+            .map_err(|e| err(e.to_string()))?;
         let header = rdr.headers().map_err(|e| err(e.to_string()))?.clone();
         if header.get(0).map(|h| split_header(h).0) != Some("time".into()) {
             return Err(err("the first column must be 'time'".into()));
@@ -55,14 +61,21 @@ impl ResultTable {
             .skip(1)
             .map(|h| {
                 let (name, unit) = split_header(h);
-                Series { name, unit, values: Vec::new() }
+                Series {
+                    name,
+                    unit,
+                    values: Vec::new(),
+                }
             })
             .collect();
         let mut time = Vec::new();
         for rec in rdr.records() {
             let rec = rec.map_err(|e| err(e.to_string()))?;
             let line = rec.position().map_or(0, |p| p.line());
-            let value = |c: &str| c.parse::<f64>().map_err(|_| err(format!("line {line}: '{c}' is not a number")));
+            let value = |c: &str| {
+                c.parse::<f64>()
+                    .map_err(|_| err(format!("line {line}: '{c}' is not a number")))
+            };
             time.push(value(rec.get(0).unwrap_or(""))?);
             for (s, c) in series.iter_mut().zip(rec.iter().skip(1)) {
                 s.values.push(value(c)?);

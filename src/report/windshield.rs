@@ -44,7 +44,11 @@ fn mode1_share(table: &ResultTable, component: &str, side: &str, w: &[f64]) -> O
         return None;
     }
     let a = DMatrix::from_fn(w.len(), q.len(), |r, c| q[c][r]);
-    let phi = a.clone().svd(true, true).solve(&DVector::from_column_slice(w), 1e-14).ok()?;
+    let phi = a
+        .clone()
+        .svd(true, true)
+        .solve(&DVector::from_column_slice(w), 1e-14)
+        .ok()?;
     let var: f64 = w.iter().map(|v| v * v).sum();
     let cov: f64 = q[0].iter().zip(w).map(|(q1, w)| phi[0] * q1 * w).sum();
     (var > 0.0).then(|| cov / var)
@@ -93,7 +97,18 @@ impl WindshieldStats {
 /// A markdown report of several windshield instances with the seed's qualitative checks.
 pub fn markdown(stats: &[WindshieldStats]) -> String {
     let mut s = String::new();
-    let _ = writeln!(s, "| mp | side | {} |", stats.iter().map(|w| format!("{0} peak w [mm] | {0} RMS w [mm] | {0} RMS v [mm/s] | {0} mode-1 share", w.component)).collect::<Vec<_>>().join(" | "));
+    let _ = writeln!(
+        s,
+        "| mp | side | {} |",
+        stats
+            .iter()
+            .map(|w| format!(
+                "{0} peak w [mm] | {0} RMS w [mm] | {0} RMS v [mm/s] | {0} mode-1 share",
+                w.component
+            ))
+            .collect::<Vec<_>>()
+            .join(" | ")
+    );
     let _ = writeln!(s, "|---|---|{}", "---|---|---|---|".repeat(stats.len()));
     for j in 0..12 {
         let side = if j < 6 { "left" } else { "right" };
@@ -101,8 +116,15 @@ pub fn markdown(stats: &[WindshieldStats]) -> String {
             .iter()
             .map(|w| {
                 let p = &w.points[j];
-                let share = p.mode1_share.map_or("–".into(), |v| format!("{:.0} %", 100.0 * v));
-                format!("{:.3} | {:.3} | {:.1} | {share}", 1e3 * p.peak_w, 1e3 * p.rms_w, 1e3 * p.rms_v)
+                let share = p
+                    .mode1_share
+                    .map_or("–".into(), |v| format!("{:.0} %", 100.0 * v));
+                format!(
+                    "{:.3} | {:.3} | {:.1} | {share}",
+                    1e3 * p.peak_w,
+                    1e3 * p.rms_w,
+                    1e3 * p.rms_v
+                )
             })
             .collect();
         let _ = writeln!(s, "| {} | {side} | {} |", j + 1, cells.join(" | "));
@@ -122,7 +144,10 @@ pub fn markdown(stats: &[WindshieldStats]) -> String {
             bottom4,
             if [1, 4, 9, 12].iter().all(|p| bottom4.contains(p)) { "same four" } else { "differs" }
         );
-        let shares: Vec<f64> = [6usize, 10].iter().filter_map(|&j| w.points[j - 1].mode1_share).collect();
+        let shares: Vec<f64> = [6usize, 10]
+            .iter()
+            .filter_map(|&j| w.points[j - 1].mode1_share)
+            .collect();
         if !shares.is_empty() {
             let _ = writeln!(
                 s,
@@ -155,22 +180,52 @@ mod tests {
         // w = 2·q1 + 0.5·q2 with uncorrelated q1, q2 of unit RMS: variance share 4/(4 + 0.25).
         let n = 2000;
         let t: Vec<f64> = (0..n).map(|i| i as f64 * 1e-3).collect();
-        let q1: Vec<f64> = t.iter().map(|t| (2.0 * std::f64::consts::PI * 12.0 * t).sin() * 2f64.sqrt()).collect();
-        let q2: Vec<f64> = t.iter().map(|t| (2.0 * std::f64::consts::PI * 31.0 * t).sin() * 2f64.sqrt()).collect();
+        let q1: Vec<f64> = t
+            .iter()
+            .map(|t| (2.0 * std::f64::consts::PI * 12.0 * t).sin() * 2f64.sqrt())
+            .collect();
+        let q2: Vec<f64> = t
+            .iter()
+            .map(|t| (2.0 * std::f64::consts::PI * 31.0 * t).sin() * 2f64.sqrt())
+            .collect();
         let mut series = vec![
-            Series { name: "ws.left.q[1]".into(), unit: None, values: q1.clone() },
-            Series { name: "ws.left.q[2]".into(), unit: None, values: q2.clone() },
+            Series {
+                name: "ws.left.q[1]".into(),
+                unit: None,
+                values: q1.clone(),
+            },
+            Series {
+                name: "ws.left.q[2]".into(),
+                unit: None,
+                values: q2.clone(),
+            },
         ];
         for j in 1..=12 {
-            let w: Vec<f64> = q1.iter().zip(&q2).map(|(a, b)| 2.0 * a + 0.5 * b).map(|v| v * j as f64).collect();
-            series.push(Series { name: format!("ws.mp[{j}].w"), unit: None, values: w.clone() });
-            series.push(Series { name: format!("ws.mp[{j}].v"), unit: None, values: w });
+            let w: Vec<f64> = q1
+                .iter()
+                .zip(&q2)
+                .map(|(a, b)| 2.0 * a + 0.5 * b)
+                .map(|v| v * j as f64)
+                .collect();
+            series.push(Series {
+                name: format!("ws.mp[{j}].w"),
+                unit: None,
+                values: w.clone(),
+            });
+            series.push(Series {
+                name: format!("ws.mp[{j}].v"),
+                unit: None,
+                values: w,
+            });
         }
         let table = ResultTable { time: t, series };
         let stats = WindshieldStats::from_table(&table, "ws").unwrap();
         let share = stats.points[2].mode1_share.unwrap();
         assert!((share - 4.0 / 4.25).abs() < 1e-3, "{share}");
-        assert!(stats.points[7].mode1_share.is_none(), "no right-side coordinates recorded");
+        assert!(
+            stats.points[7].mode1_share.is_none(),
+            "no right-side coordinates recorded"
+        );
         assert_eq!(stats.ranking()[0], 12);
     }
 }

@@ -4,8 +4,8 @@
 
 use std::path::Path;
 
-use fmi2_export::conformance::{committed_description_matches, defaults_match_start_values};
 use bridge::Bridge;
+use fmi2_export::conformance::{committed_description_matches, defaults_match_start_values};
 
 #[test]
 fn committed_model_description_matches_the_variable_table() {

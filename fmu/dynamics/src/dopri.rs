@@ -198,7 +198,11 @@ impl Dopri5 {
         d0 = (d0 / nn).sqrt();
         d1 = (d1 / nn).sqrt();
         let span = (t_end - self.t).abs();
-        let mut h0 = if d0 < 1e-10 || d1 < 1e-10 { 1e-6 } else { 0.01 * d0 / d1 };
+        let mut h0 = if d0 < 1e-10 || d1 < 1e-10 {
+            1e-6
+        } else {
+            0.01 * d0 / d1
+        };
         h0 = h0.min(span).min(self.tol.h_max);
         for i in 0..n {
             self.ytmp[i] = self.y[i] + h0 * f0[i];
@@ -254,7 +258,11 @@ impl Dopri5 {
         let mut fac_old: f64 = 1e-4;
         while self.t < t_end {
             let clipped = clip && self.t + h >= t_end - 1e-12 * t_end.abs().max(1.0);
-            let h_try = if clipped { t_end - self.t } else { h.min(self.tol.h_max) };
+            let h_try = if clipped {
+                t_end - self.t
+            } else {
+                h.min(self.tol.h_max)
+            };
             if h_try.abs() <= 1e-14 * self.t.abs().max(1.0) {
                 return Err(DopriError::StepTooSmall { t: self.t });
             }

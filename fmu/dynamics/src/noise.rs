@@ -63,7 +63,10 @@ impl BandLimitedNoise {
                 0.5 / dt
             ));
         }
-        let sections = [Biquad::butterworth(f_low, dt, true), Biquad::butterworth(f_high, dt, false)];
+        let sections = [
+            Biquad::butterworth(f_low, dt, true),
+            Biquad::butterworth(f_high, dt, false),
+        ];
         // Variance of filtered unit white noise = Σ h[n]² over the impulse response.
         let mut state = [[0.0; 4]; 2];
         let mut energy = 0.0;
@@ -123,8 +126,9 @@ mod tests {
         let n = 4096;
         let mut acc = 0.0;
         let mut segs = 0;
-        let win: Vec<f64> =
-            (0..n).map(|i| 0.5 - 0.5 * (2.0 * std::f64::consts::PI * i as f64 / n as f64).cos()).collect();
+        let win: Vec<f64> = (0..n)
+            .map(|i| 0.5 - 0.5 * (2.0 * std::f64::consts::PI * i as f64 / n as f64).cos())
+            .collect();
         let u: f64 = win.iter().map(|w| w * w).sum();
         for seg in x.chunks_exact(n) {
             let (mut re, mut im) = (0.0, 0.0);

@@ -108,7 +108,16 @@ impl ExactBank {
                 let a0 = st.inv_w2 - a1;
                 let (b0, b1) = (-st.inv_hw2, st.inv_hw2);
                 let (e1, e2, e3) = (1.0 - p11, h - p12, 1.0 - p22);
-                [p11, p12, p21, p22, a0 * e1 + b0 * e2, a1 * e1 + b1 * e2, -p21 * a0 + b0 * e3, -p21 * a1 + b1 * e3]
+                [
+                    p11,
+                    p12,
+                    p21,
+                    p22,
+                    a0 * e1 + b0 * e2,
+                    a1 * e1 + b1 * e2,
+                    -p21 * a0 + b0 * e3,
+                    -p21 * a1 + b1 * e3,
+                ]
             })
             .collect();
         Self { h, coef }
@@ -178,7 +187,10 @@ mod tests {
         let t = 100.0 * h;
         let expected = s / (w * w) * (t - (w * t).sin() / w);
         let expected_v = s / (w * w) * (1.0 - (w * t).cos());
-        assert!((y - expected).abs() < 1e-12 * expected.abs().max(1.0), "{y} vs {expected}");
+        assert!(
+            (y - expected).abs() < 1e-12 * expected.abs().max(1.0),
+            "{y} vs {expected}"
+        );
         assert!((v - expected_v).abs() < 1e-11, "{v} vs {expected_v}");
     }
 
@@ -190,8 +202,12 @@ mod tests {
             let (mut y, mut v) = (vec![0.1, -0.2, 0.3], vec![1.0, 0.5, -2.0]);
             let (mut y2, mut v2) = (y.clone(), v.clone());
             for n in 0..50 {
-                let f0: Vec<f64> = (0..3).map(|i| (n as f64 * 0.3 + i as f64).sin() * 100.0).collect();
-                let f1: Vec<f64> = (0..3).map(|i| ((n + 1) as f64 * 0.3 + i as f64).sin() * 100.0).collect();
+                let f0: Vec<f64> = (0..3)
+                    .map(|i| (n as f64 * 0.3 + i as f64).sin() * 100.0)
+                    .collect();
+                let f1: Vec<f64> = (0..3)
+                    .map(|i| ((n + 1) as f64 * 0.3 + i as f64).sin() * 100.0)
+                    .collect();
                 b.step(&mut y, &mut v, &f0, &f1);
                 for i in 0..3 {
                     ExactStep::new(bank[i], h).step(&mut y2[i], &mut v2[i], f0[i], f1[i]);
@@ -199,8 +215,18 @@ mod tests {
             }
             for i in 0..3 {
                 let scale = y2[i].abs().max(1e-3);
-                assert!((y[i] - y2[i]).abs() < 1e-10 * scale, "h {h}, mode {i}: {} vs {}", y[i], y2[i]);
-                assert!((v[i] - v2[i]).abs() < 1e-10 * v2[i].abs().max(1e-2), "h {h}, mode {i}: {} vs {}", v[i], v2[i]);
+                assert!(
+                    (y[i] - y2[i]).abs() < 1e-10 * scale,
+                    "h {h}, mode {i}: {} vs {}",
+                    y[i],
+                    y2[i]
+                );
+                assert!(
+                    (v[i] - v2[i]).abs() < 1e-10 * v2[i].abs().max(1e-2),
+                    "h {h}, mode {i}: {} vs {}",
+                    v[i],
+                    v2[i]
+                );
             }
         }
     }

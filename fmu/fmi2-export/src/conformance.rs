@@ -41,7 +41,10 @@ pub fn defaults_match_start_values<U: Unit>(unit: &U) -> Result<(), String> {
         }
         .map_err(|e| format!("{}: {e}", v.name))?;
         if got != start {
-            return Err(format!("{}: the unit holds {got:?}, the table says {start:?}", v.name));
+            return Err(format!(
+                "{}: the unit holds {got:?}, the table says {start:?}",
+                v.name
+            ));
         }
     }
     Ok(())

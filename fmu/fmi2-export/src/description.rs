@@ -345,8 +345,8 @@ fn check_variable(info: &ModelInfo, v: &Variable, problems: &mut Vec<String>) {
     if v.variability == Variability::Continuous && v.var_type != VarType::Real {
         bad("only Real variables can be continuous".into());
     }
-    let needs_start =
-        v.causality == Causality::Input || matches!(effective_initial(v), Some(Initial::Exact | Initial::Approx));
+    let needs_start = v.causality == Causality::Input
+        || matches!(effective_initial(v), Some(Initial::Exact | Initial::Approx));
     match (&v.start, needs_start) {
         (None, true) => bad("a start value is required".into()),
         (Some(_), false) => bad("a start value is not allowed (initial is calculated)".into()),

@@ -73,7 +73,14 @@ fn parse(xml: &str) -> Node {
     root.expect("no root element")
 }
 
-fn real(name: &str, vr: u32, c: Causality, v: Variability, i: Option<Initial>, start: Option<f64>) -> Variable {
+fn real(
+    name: &str,
+    vr: u32,
+    c: Causality,
+    v: Variability,
+    i: Option<Initial>,
+    start: Option<f64>,
+) -> Variable {
     Variable {
         name: name.into(),
         vr,
@@ -114,10 +121,38 @@ fn sample() -> ModelInfo {
             Variable::parameter("k", 1, Value::Real(1e-5), "stiffness").with_unit("N"),
             Variable::input("F", 2, 0.1 + 0.2, "N", "force"),
             Variable::output("x", 3, "m", "position"),
-            real("kk", 4, Causality::CalculatedParameter, Variability::Fixed, None, None),
-            real("v", 5, Causality::Output, Variability::Continuous, Some(Initial::Approx), Some(0.5)),
-            real("e", 6, Causality::Output, Variability::Continuous, Some(Initial::Exact), Some(-2.0)),
-            real("a", 7, Causality::Local, Variability::Continuous, Some(Initial::Exact), Some(1.0)),
+            real(
+                "kk",
+                4,
+                Causality::CalculatedParameter,
+                Variability::Fixed,
+                None,
+                None,
+            ),
+            real(
+                "v",
+                5,
+                Causality::Output,
+                Variability::Continuous,
+                Some(Initial::Approx),
+                Some(0.5),
+            ),
+            real(
+                "e",
+                6,
+                Causality::Output,
+                Variability::Continuous,
+                Some(Initial::Exact),
+                Some(-2.0),
+            ),
+            real(
+                "a",
+                7,
+                Causality::Local,
+                Variability::Continuous,
+                Some(Initial::Exact),
+                Some(1.0),
+            ),
             count,
             Variable {
                 name: "on".into(),
@@ -198,7 +233,11 @@ fn unit_definitions_omit_zero_exponents() {
     let base = n.child("BaseUnit").unwrap();
     assert_eq!(
         base.attrs,
-        [("kg".into(), "1".into()), ("m".into(), "1".into()), ("s".into(), "-2".into())]
+        [
+            ("kg".into(), "1".into()),
+            ("m".into(), "1".into()),
+            ("s".into(), "-2".into())
+        ]
     );
     let one = &units.children[2];
     assert_eq!(one.attr("name"), Some("1"));
@@ -217,7 +256,14 @@ fn log_categories_standard_then_extra() {
         .collect();
     assert_eq!(
         names,
-        ["logEvents", "logStatusWarning", "logStatusError", "logStatusFatal", "logCalls", "logSolver"]
+        [
+            "logEvents",
+            "logStatusWarning",
+            "logStatusError",
+            "logStatusFatal",
+            "logCalls",
+            "logSolver"
+        ]
     );
 }
 
@@ -240,7 +286,10 @@ fn scalar_variables_attributes_and_starts() {
     let f = &vars[1];
     assert_eq!(f.attr("causality"), Some("input"));
     assert_eq!(f.attr("initial"), None);
-    assert_eq!(f.child("Real").unwrap().attr("start"), Some("0.30000000000000004"));
+    assert_eq!(
+        f.child("Real").unwrap().attr("start"),
+        Some("0.30000000000000004")
+    );
 
     let x = &vars[2];
     assert_eq!(x.attr("initial"), Some("calculated"));
@@ -250,7 +299,10 @@ fn scalar_variables_attributes_and_starts() {
     assert_eq!(v.child("Real").unwrap().attr("start"), Some("0.5"));
 
     let n = vars[7].child("Integer").unwrap();
-    assert_eq!((n.attr("start"), n.attr("min"), n.attr("max")), (Some("3"), Some("1"), Some("8")));
+    assert_eq!(
+        (n.attr("start"), n.attr("min"), n.attr("max")),
+        (Some("3"), Some("1"), Some("8"))
+    );
     assert_eq!(vars[7].attr("variability"), Some("tunable"));
     assert_eq!(vars[8].child("Boolean").unwrap().attr("start"), Some("true"));
     assert_eq!(vars[9].child("String").unwrap().attr("start"), Some("a<b"));
@@ -287,11 +339,19 @@ fn empty_lists_are_omitted() {
     let root = parse(&model_description_xml(&info));
     assert_eq!(
         root.child_names(),
-        ["CoSimulation", "LogCategories", "ModelVariables", "ModelStructure"]
+        [
+            "CoSimulation",
+            "LogCategories",
+            "ModelVariables",
+            "ModelStructure"
+        ]
     );
     assert!(root.child("ModelStructure").unwrap().children.is_empty());
     // An empty description is not written.
-    assert_eq!(root.child("ModelVariables").unwrap().children[0].attr("description"), None);
+    assert_eq!(
+        root.child("ModelVariables").unwrap().children[0].attr("description"),
+        None
+    );
 }
 
 #[test]
@@ -312,7 +372,15 @@ fn guid_is_braced_uuid_v5_deterministic_and_content_dependent() {
 
 #[test]
 fn real_formatting_round_trips() {
-    for x in [1e-5, 0.5, 0.1 + 0.2, 1.0 / 3.0, -123456.789, 6.02214076e23, f64::MIN_POSITIVE] {
+    for x in [
+        1e-5,
+        0.5,
+        0.1 + 0.2,
+        1.0 / 3.0,
+        -123456.789,
+        6.02214076e23,
+        f64::MIN_POSITIVE,
+    ] {
         let s = format_real(x);
         assert_eq!(s.parse::<f64>().unwrap().to_bits(), x.to_bits(), "{s}");
     }
@@ -374,9 +442,15 @@ fn illegal_combinations() {
 #[test]
 fn illegal_initials() {
     // parameter: exact only.
-    invalid_with(|m| m.variables[0].initial = Some(Initial::Approx), "initial=\"approx\"");
+    invalid_with(
+        |m| m.variables[0].initial = Some(Initial::Approx),
+        "initial=\"approx\"",
+    );
     // input: no initial at all.
-    invalid_with(|m| m.variables[1].initial = Some(Initial::Exact), "initial=\"exact\"");
+    invalid_with(
+        |m| m.variables[1].initial = Some(Initial::Exact),
+        "initial=\"exact\"",
+    );
     // calculatedParameter: not exact.
     invalid_with(
         |m| {
@@ -400,19 +474,46 @@ fn start_rules() {
     invalid_with(|m| m.variables[0].start = None, "start value is required");
     invalid_with(|m| m.variables[1].start = None, "start value is required");
     invalid_with(|m| m.variables[4].start = None, "start value is required");
-    invalid_with(|m| m.variables[2].start = Some(Value::Real(0.0)), "not allowed (initial is calculated)");
-    invalid_with(|m| m.variables[3].start = Some(Value::Real(0.0)), "not allowed (initial is calculated)");
-    invalid_with(|m| m.variables[0].start = Some(Value::Integer(1)), "start value is Integer");
-    invalid_with(|m| m.variables[0].start = Some(Value::Real(f64::NAN)), "not finite");
-    invalid_with(|m| m.variables[7].start = Some(Value::Integer(9)), "outside [min, max]");
+    invalid_with(
+        |m| m.variables[2].start = Some(Value::Real(0.0)),
+        "not allowed (initial is calculated)",
+    );
+    invalid_with(
+        |m| m.variables[3].start = Some(Value::Real(0.0)),
+        "not allowed (initial is calculated)",
+    );
+    invalid_with(
+        |m| m.variables[0].start = Some(Value::Integer(1)),
+        "start value is Integer",
+    );
+    invalid_with(
+        |m| m.variables[0].start = Some(Value::Real(f64::NAN)),
+        "not finite",
+    );
+    invalid_with(
+        |m| m.variables[7].start = Some(Value::Integer(9)),
+        "outside [min, max]",
+    );
 }
 
 #[test]
 fn unit_and_type_rules() {
-    invalid_with(|m| m.variables[0].unit = Some("kN".into()), "unit 'kN' is not defined");
-    invalid_with(|m| m.variables[7].unit = Some("m".into()), "on a non-Real variable");
-    invalid_with(|m| m.units.push(UnitDefinition::new("m", 0, 1, 0, 0)), "unit 'm' is defined twice");
-    invalid_with(|m| m.variables[8].variability = Variability::Continuous, "only Real");
+    invalid_with(
+        |m| m.variables[0].unit = Some("kN".into()),
+        "unit 'kN' is not defined",
+    );
+    invalid_with(
+        |m| m.variables[7].unit = Some("m".into()),
+        "on a non-Real variable",
+    );
+    invalid_with(
+        |m| m.units.push(UnitDefinition::new("m", 0, 1, 0, 0)),
+        "unit 'm' is defined twice",
+    );
+    invalid_with(
+        |m| m.variables[8].variability = Variability::Continuous,
+        "only Real",
+    );
     invalid_with(|m| m.variables[8].min = Some(0.0), "min on a Boolean");
     invalid_with(|m| m.variables[7].max = Some(2.5), "not a 32-bit integer");
     invalid_with(|m| m.variables[7].min = Some(9.0), "min 9 exceeds max 8");
@@ -422,7 +523,10 @@ fn unit_and_type_rules() {
 fn model_level_rules() {
     invalid_with(|m| m.model_identifier = "my unit".into(), "not a C identifier");
     invalid_with(|m| m.model_name.clear(), "modelName is empty");
-    invalid_with(|m| m.log_categories.push(("logEvents".into(), String::new())), "declared twice");
+    invalid_with(
+        |m| m.log_categories.push(("logEvents".into(), String::new())),
+        "declared twice",
+    );
     invalid_with(
         |m| {
             if let Some(d) = m.default_experiment.as_mut() {

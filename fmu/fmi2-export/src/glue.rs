@@ -11,7 +11,12 @@
 //! The `unsafe fn`s here take the raw pointers of the FMI 2.0 C API: each must be NULL or valid as
 //! the standard specifies for that argument (arrays of `nvr` elements, NUL-terminated strings,
 //! components from `fmi2Instantiate` of the same unit type, FMU states from this FMU).
-#![allow(non_camel_case_types, non_upper_case_globals, non_snake_case, clippy::missing_safety_doc)]
+#![allow(
+    non_camel_case_types,
+    non_upper_case_globals,
+    non_snake_case,
+    clippy::missing_safety_doc
+)]
 
 use std::any::{Any, TypeId};
 use std::collections::HashMap;
@@ -219,7 +224,9 @@ impl Logger {
 
     /// Send a message; errors always pass, others only if their category is enabled (or `force`).
     fn emit(&self, status: fmi2Status, category: &str, message: &str, force: bool) {
-        let Some(logger) = self.callbacks.logger else { return };
+        let Some(logger) = self.callbacks.logger else {
+            return;
+        };
         let idx = self
             .position(category)
             .or_else(|| self.position(Self::status_category(status)));
@@ -229,7 +236,9 @@ impl Logger {
             return;
         }
         let text = CString::new(message.replace('\0', "\\0")).unwrap_or_default();
-        let Some((_, cat)) = self.categories.get(idx) else { return };
+        let Some((_, cat)) = self.categories.get(idx) else {
+            return;
+        };
         // SAFETY: the logger is the importer's; all strings are NUL-terminated and live across the call.
         unsafe {
             logger(
@@ -250,7 +259,9 @@ impl Logger {
 
     /// A trace of an FMI call in `logCalls` (built only when that category is on).
     fn trace(&self, message: impl FnOnce() -> String) {
-        let on = self.position(CATEGORY_CALLS).and_then(|i| self.enabled.get(i).copied());
+        let on = self
+            .position(CATEGORY_CALLS)
+            .and_then(|i| self.enabled.get(i).copied());
         if on == Some(true) {
             self.emit(fmi2OK, CATEGORY_CALLS, &message(), false);
         }
@@ -291,7 +302,11 @@ const GET_PHASES: &[Phase] = &[
     Phase::Terminated,
     Phase::Error,
 ];
-const SET_PHASES: &[Phase] = &[Phase::Instantiated, Phase::InitializationMode, Phase::StepComplete];
+const SET_PHASES: &[Phase] = &[
+    Phase::Instantiated,
+    Phase::InitializationMode,
+    Phase::StepComplete,
+];
 const STATUS_PHASES: &[Phase] = &[Phase::StepComplete, Phase::Terminated, Phase::Error];
 
 /// Everything besides the unit that a snapshot must restore.
@@ -564,7 +579,15 @@ pub unsafe fn fmi2_instantiate<U: Unit>(
         .collect();
     let early = Logger::new(callbacks, name.clone(), &standard, logging_on != 0);
     let result = catch_unwind(AssertUnwindSafe(|| {
-        instantiate::<U>(cache, name, fmu_type, fmu_guid, fmu_resource_location, callbacks, logging_on != 0)
+        instantiate::<U>(
+            cache,
+            name,
+            fmu_type,
+            fmu_guid,
+            fmu_resource_location,
+            callbacks,
+            logging_on != 0,
+        )
     }));
     let message = match result {
         Ok(Ok(c)) => return c,
@@ -905,7 +928,9 @@ pub unsafe fn fmi2_set_real<U: Unit>(
     nvr: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    set_values::<U, _>(c, "fmi2SetReal", VarType::Real, vr, nvr, value, |x| Ok(Value::Real(x)))
+    set_values::<U, _>(c, "fmi2SetReal", VarType::Real, vr, nvr, value, |x| {
+        Ok(Value::Real(x))
+    })
 }
 
 /// `fmi2SetInteger`: every value must be within the declared range.
@@ -969,7 +994,9 @@ pub unsafe fn fmi2_do_step<U: Unit>(
         let end = t + h;
         if let Some(stop) = inst.glue.stop_time {
             if end > stop + tol(stop) {
-                return Err(format!("a step from {t:?} by {h:?} passes the stop time {stop:?}"));
+                return Err(format!(
+                    "a step from {t:?} by {h:?} passes the stop time {stop:?}"
+                ));
             }
         }
         inst.unit
@@ -980,13 +1007,18 @@ pub unsafe fn fmi2_do_step<U: Unit>(
     })
 }
 
-unsafe fn snapshot_ref<'a, U: Unit>(model: &Model, state: fmi2FMUstate) -> Result<&'a mut Snapshot<U>, String> {
+unsafe fn snapshot_ref<'a, U: Unit>(
+    model: &Model,
+    state: fmi2FMUstate,
+) -> Result<&'a mut Snapshot<U>, String> {
     if state.is_null() {
         return Err("the FMU state is NULL".to_string());
     }
     let header = &*state.cast::<SnapshotHeader>();
     if header.magic != SNAPSHOT_MAGIC {
-        return Err(format!("{state:p} is not an FMU state of this FMU (or was freed)"));
+        return Err(format!(
+            "{state:p} is not an FMU state of this FMU (or was freed)"
+        ));
     }
     if header.type_id != TypeId::of::<U>() || header.guid != model.guid {
         return Err(format!("{state:p} is an FMU state of another FMU"));
@@ -1070,10 +1102,13 @@ fn deserialize<U: Unit>(model: &'static Model, bytes: &[u8]) -> Result<Snapshot<
             model.guid
         ));
     }
-    let ((_, _, glue, unit), rest): ((u64, String, GlueState, U), _) = postcard::take_from_bytes(bytes)
-        .map_err(|e| format!("the serialized FMU state is corrupt: {e}"))?;
+    let ((_, _, glue, unit), rest): ((u64, String, GlueState, U), _) =
+        postcard::take_from_bytes(bytes).map_err(|e| format!("the serialized FMU state is corrupt: {e}"))?;
     if rest.iter().any(|&b| b != 0) {
-        return Err(format!("the serialized FMU state has {} unexpected trailing bytes", rest.len()));
+        return Err(format!(
+            "the serialized FMU state has {} unexpected trailing bytes",
+            rest.len()
+        ));
     }
     let times_ok = glue.time.is_finite()
         && glue.start_time.is_finite()
@@ -1120,7 +1155,10 @@ pub unsafe fn fmi2_serialize_fmu_state<U: Unit>(
         let snap = snapshot_ref::<U>(inst.model, state)?;
         let bytes = serialize(snap)?;
         if size < bytes.len() {
-            return Err(format!("the buffer of {size} bytes is smaller than the {} needed", bytes.len()));
+            return Err(format!(
+                "the buffer of {size} bytes is smaller than the {} needed",
+                bytes.len()
+            ));
         }
         let out = slice_mut(serialized_state.cast::<u8>(), size, "serializedState")?;
         let (head, tail) = out.split_at_mut(bytes.len());

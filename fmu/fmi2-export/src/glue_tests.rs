@@ -156,7 +156,11 @@ impl Unit for Toy {
         self.x = self.x0;
         self.v = 0.0;
         self.t_seen = env.start_time;
-        log.log(Severity::Info, "logToy", &format!("initialized; stop = {:?}", env.stop_time));
+        log.log(
+            Severity::Info,
+            "logToy",
+            &format!("initialized; stop = {:?}", env.stop_time),
+        );
         Ok(())
     }
 
@@ -364,7 +368,8 @@ unsafe extern "C" fn test_logger(
     });
 }
 
-type Fixed = unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, *const c_char);
+type Fixed =
+    unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, *const c_char);
 type Variadic = unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, ...);
 
 fn callbacks(sink: &Sink) -> fmi2CallbackFunctions {
@@ -518,7 +523,11 @@ impl Fmu {
 
     /// The single error message logged since the last `clear_log`, checked to name `needles`.
     fn expect_error(&self, needles: &[&str]) {
-        let errors: Vec<_> = self.logged().into_iter().filter(|l| l.status == fmi2Error).collect();
+        let errors: Vec<_> = self
+            .logged()
+            .into_iter()
+            .filter(|l| l.status == fmi2Error)
+            .collect();
         assert_eq!(errors.len(), 1, "expected one error, got {errors:?}");
         let e = &errors[0];
         assert_eq!(e.category, "logStatusError");
@@ -571,11 +580,17 @@ fn normal_sequence() {
     assert_eq!(fmu.get_real(vr::M), 1.0);
     assert_eq!(fmu.get_real(vr::F), 0.0);
     let mut n = 0;
-    assert_eq!(unsafe { fmi2_get_integer::<Toy>(fmu.c, &vr::N_SUB, 1, &mut n) }, fmi2OK);
+    assert_eq!(
+        unsafe { fmi2_get_integer::<Toy>(fmu.c, &vr::N_SUB, 1, &mut n) },
+        fmi2OK
+    );
     assert_eq!(n, 10);
     let mut b = [7; 2];
     let vrs = [vr::PANIC, vr::DAMPED];
-    assert_eq!(unsafe { fmi2_get_boolean::<Toy>(fmu.c, vrs.as_ptr(), 2, b.as_mut_ptr()) }, fmi2OK);
+    assert_eq!(
+        unsafe { fmi2_get_boolean::<Toy>(fmu.c, vrs.as_ptr(), 2, b.as_mut_ptr()) },
+        fmi2OK
+    );
     assert_eq!(b, [fmi2False, fmi2True]);
     let (s, strs) = fmu.get_strings(&[vr::LABEL]);
     assert_eq!(s, fmi2OK);
@@ -590,10 +605,17 @@ fn normal_sequence() {
         assert_eq!(fmu.get_real(vr::T_SEEN), t + h);
     }
     let x = fmu.get_real(vr::X);
-    assert!((x - exact_x(1.0)).abs() < 1e-8, "x(1) = {x}, exact {}", exact_x(1.0));
+    assert!(
+        (x - exact_x(1.0)).abs() < 1e-8,
+        "x(1) = {x}, exact {}",
+        exact_x(1.0)
+    );
     assert_eq!(fmu.last_successful_time(), (fmi2OK, 99.0 * h + h));
     let mut term = 7;
-    assert_eq!(unsafe { fmi2_get_boolean_status::<Toy>(fmu.c, fmi2Terminated, &mut term) }, fmi2OK);
+    assert_eq!(
+        unsafe { fmi2_get_boolean_status::<Toy>(fmu.c, fmi2Terminated, &mut term) },
+        fmi2OK
+    );
     assert_eq!(term, fmi2False);
     // The stop time is reached: one more step is refused.
     assert_eq!(fmu.step(1.0, h), fmi2Error);
@@ -636,13 +658,21 @@ fn logger_gets_percent_s_and_the_message_as_argument() {
     assert_eq!(step.category, "logEvents");
     assert_eq!(step.status, fmi2OK);
     assert_eq!(step.name, "toy1");
-    let init = logged.iter().find(|l| l.message.starts_with("initialized")).unwrap();
+    let init = logged
+        .iter()
+        .find(|l| l.message.starts_with("initialized"))
+        .unwrap();
     assert_eq!(init.category, "logToy");
     // Every category used is declared.
     let declared = crate::description::log_categories(&Toy::model_info());
-    assert!(logged.iter().all(|l| declared.contains(&l.category)), "{logged:?}");
+    assert!(
+        logged.iter().all(|l| declared.contains(&l.category)),
+        "{logged:?}"
+    );
     // loggingOn traces the calls.
-    assert!(logged.iter().any(|l| l.category == "logCalls" && l.message.contains("fmi2DoStep")));
+    assert!(logged
+        .iter()
+        .any(|l| l.category == "logCalls" && l.message.contains("fmi2DoStep")));
 }
 
 #[test]
@@ -654,7 +684,10 @@ fn debug_logging_filter() {
 
     let cats = [cs("logEvents")];
     let ptrs: Vec<_> = cats.iter().map(|c| c.as_ptr()).collect();
-    assert_eq!(unsafe { fmi2_set_debug_logging::<Toy>(fmu.c, fmi2True, 1, ptrs.as_ptr()) }, fmi2OK);
+    assert_eq!(
+        unsafe { fmi2_set_debug_logging::<Toy>(fmu.c, fmi2True, 1, ptrs.as_ptr()) },
+        fmi2OK
+    );
     assert_eq!(fmu.step(0.1, 0.1), fmi2OK);
     let logged = fmu.logged();
     assert!(logged.iter().any(|l| l.message.starts_with("step ")));
@@ -663,7 +696,10 @@ fn debug_logging_filter() {
 
     let cats = [cs("logEvents"), cs("noSuchCategory")];
     let ptrs: Vec<_> = cats.iter().map(|c| c.as_ptr()).collect();
-    assert_eq!(unsafe { fmi2_set_debug_logging::<Toy>(fmu.c, fmi2False, 2, ptrs.as_ptr()) }, fmi2Warning);
+    assert_eq!(
+        unsafe { fmi2_set_debug_logging::<Toy>(fmu.c, fmi2False, 2, ptrs.as_ptr()) },
+        fmi2Warning
+    );
     let logged = fmu.logged();
     assert_eq!(logged.len(), 1);
     assert_eq!(logged[0].status, fmi2Warning);
@@ -676,10 +712,16 @@ fn debug_logging_filter() {
     fmu.expect_error(&["fmi2DoStep"]);
 
     let fmu = Fmu::with_logging(false);
-    assert_eq!(unsafe { fmi2_set_debug_logging::<Toy>(fmu.c, fmi2True, 0, null()) }, fmi2OK);
+    assert_eq!(
+        unsafe { fmi2_set_debug_logging::<Toy>(fmu.c, fmi2True, 0, null()) },
+        fmi2OK
+    );
     fmu.init(0.0, None);
     assert!(fmu.logged().iter().any(|l| l.category == "logCalls"));
-    assert_eq!(unsafe { fmi2_set_debug_logging::<Toy>(fmu.c, fmi2True, 2, null()) }, fmi2Error);
+    assert_eq!(
+        unsafe { fmi2_set_debug_logging::<Toy>(fmu.c, fmi2True, 2, null()) },
+        fmi2Error
+    );
     fmu.expect_error(&["fmi2SetDebugLogging", "NULL"]);
 }
 
@@ -701,7 +743,10 @@ fn calls_out_of_order() {
     fmu.expect_error(&["fmi2ExitInitializationMode", "Instantiated"]);
     assert_eq!(fmu.reset(), fmi2OK);
     let mut x = 0.0;
-    assert_eq!(unsafe { fmi2_get_real::<Toy>(fmu.c, &vr::X, 1, &mut x) }, fmi2Error);
+    assert_eq!(
+        unsafe { fmi2_get_real::<Toy>(fmu.c, &vr::X, 1, &mut x) },
+        fmi2Error
+    );
     fmu.expect_error(&["fmi2GetReal", "Instantiated"]);
 
     assert_eq!(fmu.reset(), fmi2OK);
@@ -746,11 +791,17 @@ fn bad_value_references_and_types() {
     fmu.expect_error(&["unknown Real value reference 6"]);
     fmu.restart();
     let mut x = 0.0;
-    assert_eq!(unsafe { fmi2_get_real::<Toy>(fmu.c, &vr::N_SUB, 1, &mut x) }, fmi2Error);
+    assert_eq!(
+        unsafe { fmi2_get_real::<Toy>(fmu.c, &vr::N_SUB, 1, &mut x) },
+        fmi2Error
+    );
     fmu.expect_error(&["fmi2GetReal", "unknown Real value reference 6"]);
     fmu.restart();
     let mut i = 0;
-    assert_eq!(unsafe { fmi2_get_integer::<Toy>(fmu.c, &vr::X, 1, &mut i) }, fmi2Error);
+    assert_eq!(
+        unsafe { fmi2_get_integer::<Toy>(fmu.c, &vr::X, 1, &mut i) },
+        fmi2Error
+    );
     fmu.expect_error(&["unknown Integer value reference 3"]);
 }
 
@@ -767,7 +818,10 @@ fn non_finite_and_out_of_range_inputs() {
     // An array with one bad element changes nothing.
     let vrs = [vr::F, vr::K];
     let vals = [5.0, -1.0];
-    assert_eq!(unsafe { fmi2_set_real::<Toy>(fmu.c, vrs.as_ptr(), 2, vals.as_ptr()) }, fmi2Error);
+    assert_eq!(
+        unsafe { fmi2_set_real::<Toy>(fmu.c, vrs.as_ptr(), 2, vals.as_ptr()) },
+        fmi2Error
+    );
     fmu.expect_error(&["'k'", "outside"]);
     assert_eq!(fmu.get_real(vr::F), 0.0);
     fmu.restart();
@@ -785,10 +839,16 @@ fn boolean_nonzero_is_true() {
     fmu.init(0.0, None);
     assert_eq!(fmu.set_boolean(vr::DAMPED, 0), fmi2OK);
     let mut b = 7;
-    assert_eq!(unsafe { fmi2_get_boolean::<Toy>(fmu.c, &vr::DAMPED, 1, &mut b) }, fmi2OK);
+    assert_eq!(
+        unsafe { fmi2_get_boolean::<Toy>(fmu.c, &vr::DAMPED, 1, &mut b) },
+        fmi2OK
+    );
     assert_eq!(b, fmi2False);
     assert_eq!(fmu.set_boolean(vr::DAMPED, -42), fmi2OK);
-    assert_eq!(unsafe { fmi2_get_boolean::<Toy>(fmu.c, &vr::DAMPED, 1, &mut b) }, fmi2OK);
+    assert_eq!(
+        unsafe { fmi2_get_boolean::<Toy>(fmu.c, &vr::DAMPED, 1, &mut b) },
+        fmi2OK
+    );
     assert_eq!(b, fmi2True);
 }
 
@@ -811,7 +871,10 @@ fn setting_by_causality_and_state() {
     fmu.restart();
     let s = cs("other");
     let p = s.as_ptr();
-    assert_eq!(unsafe { fmi2_set_string::<Toy>(fmu.c, &vr::LABEL, 1, &p) }, fmi2Error);
+    assert_eq!(
+        unsafe { fmi2_set_string::<Toy>(fmu.c, &vr::LABEL, 1, &p) },
+        fmi2Error
+    );
     fmu.expect_error(&["fmi2SetString", "'label'"]);
     fmu.restart();
     // Outputs never.
@@ -822,23 +885,35 @@ fn setting_by_causality_and_state() {
     fmu.clear_log();
     // Calculated locals never.
     let fmu = Fmu::new();
-    assert_eq!(unsafe { fmi2_set_string::<Toy>(fmu.c, &vr::RESOURCES, 1, &p) }, fmi2Error);
+    assert_eq!(
+        unsafe { fmi2_set_string::<Toy>(fmu.c, &vr::RESOURCES, 1, &p) },
+        fmi2Error
+    );
     // NULL string values and arrays.
     let fmu = Fmu::new();
     let np: fmi2String = null();
-    assert_eq!(unsafe { fmi2_set_string::<Toy>(fmu.c, &vr::LABEL, 1, &np) }, fmi2Error);
+    assert_eq!(
+        unsafe { fmi2_set_string::<Toy>(fmu.c, &vr::LABEL, 1, &np) },
+        fmi2Error
+    );
     fmu.expect_error(&["fmi2SetString", "NULL"]);
     assert_eq!(fmu.reset(), fmi2OK);
     assert_eq!(unsafe { fmi2_set_real::<Toy>(fmu.c, null(), 1, &1.0) }, fmi2Error);
     fmu.expect_error(&["fmi2SetReal", "vr is NULL"]);
     assert_eq!(fmu.reset(), fmi2OK);
-    assert_eq!(unsafe { fmi2_set_real::<Toy>(fmu.c, &vr::F, 1, null()) }, fmi2Error);
+    assert_eq!(
+        unsafe { fmi2_set_real::<Toy>(fmu.c, &vr::F, 1, null()) },
+        fmi2Error
+    );
     fmu.expect_error(&["value is NULL"]);
     assert_eq!(fmu.reset(), fmi2OK);
     // nvr = 0 with NULL arrays is fine.
     assert_eq!(unsafe { fmi2_set_real::<Toy>(fmu.c, null(), 0, null()) }, fmi2OK);
     fmu.init(0.0, None);
-    assert_eq!(unsafe { fmi2_get_real::<Toy>(fmu.c, null(), 2, null_mut()) }, fmi2Error);
+    assert_eq!(
+        unsafe { fmi2_get_real::<Toy>(fmu.c, null(), 2, null_mut()) },
+        fmi2Error
+    );
     fmu.expect_error(&["fmi2GetReal", "NULL"]);
 }
 
@@ -911,7 +986,12 @@ fn panics_become_errors() {
     assert!(c.is_null());
     let logged = sink.0.lock().unwrap().clone();
     assert_eq!(logged.len(), 1);
-    assert!(logged[0].message.contains("panic in fmi2Instantiate: toy panic in new"), "{logged:?}");
+    assert!(
+        logged[0]
+            .message
+            .contains("panic in fmi2Instantiate: toy panic in new"),
+        "{logged:?}"
+    );
     assert_eq!(logged[0].name, "panic-new");
 }
 
@@ -919,11 +999,29 @@ fn panics_become_errors() {
 fn instantiate_refusals() {
     let guid = toy_guid();
     let cases: [(&str, fmi2Type, &str, Option<&str>, &str); 5] = [
-        ("toy1", fmi2CoSimulation, "{00000000-0000-0000-0000-000000000000}", None, "GUID"),
+        (
+            "toy1",
+            fmi2CoSimulation,
+            "{00000000-0000-0000-0000-000000000000}",
+            None,
+            "GUID",
+        ),
         ("toy1", fmi2ModelExchange, &guid, None, "fmuType 0"),
         ("toy1", fmi2CoSimulation, &guid, Some("http://x"), "http://x"),
-        ("toy1", fmi2CoSimulation, &guid, Some("file://server/share"), "remote host"),
-        ("fail-new", fmi2CoSimulation, &guid, None, "toy refuses to be created"),
+        (
+            "toy1",
+            fmi2CoSimulation,
+            &guid,
+            Some("file://server/share"),
+            "remote host",
+        ),
+        (
+            "fail-new",
+            fmi2CoSimulation,
+            &guid,
+            None,
+            "toy refuses to be created",
+        ),
     ];
     for (name, ty, g, res, needle) in cases {
         let (c, sink) = try_instantiate(name, ty, g, res, false);
@@ -938,7 +1036,16 @@ fn instantiate_refusals() {
     // A NULL callbacks struct or GUID: NULL, no crash.
     let name = cs("x");
     let c = unsafe {
-        fmi2_instantiate::<Toy>(&TOY, name.as_ptr(), fmi2CoSimulation, null(), null(), null(), 0, 0)
+        fmi2_instantiate::<Toy>(
+            &TOY,
+            name.as_ptr(),
+            fmi2CoSimulation,
+            null(),
+            null(),
+            null(),
+            0,
+            0,
+        )
     };
     assert!(c.is_null());
 }
@@ -980,7 +1087,10 @@ fn null_component() {
         assert_eq!(fmi2_do_step::<Toy>(c, 0.0, 0.1, 0), fmi2Error);
         assert_eq!(fmi2_get_fmu_state::<Toy>(c, &mut state), fmi2Error);
         assert_eq!(fmi2_cancel_step::<Toy>(c), fmi2Error);
-        assert_eq!(fmi2_get_real_status::<Toy>(c, fmi2LastSuccessfulTime, &mut x), fmi2Error);
+        assert_eq!(
+            fmi2_get_real_status::<Toy>(c, fmi2LastSuccessfulTime, &mut x),
+            fmi2Error
+        );
     }
     assert!(state.is_null());
 }
@@ -1012,22 +1122,36 @@ fn unsupported_functions() {
     for (name, status) in calls {
         assert_eq!(status, fmi2Error, "{name}");
         let logged = fmu.logged();
-        assert!(logged.iter().any(|l| l.message.starts_with(name) && l.message.contains("not supported")));
+        assert!(logged
+            .iter()
+            .any(|l| l.message.starts_with(name) && l.message.contains("not supported")));
     }
     fmu.restart();
     let mut st = 0;
     let mut i = 0;
     let mut s: fmi2String = null();
-    assert_eq!(unsafe { fmi2_get_status::<Toy>(fmu.c, fmi2DoStepStatus, &mut st) }, fmi2Error);
+    assert_eq!(
+        unsafe { fmi2_get_status::<Toy>(fmu.c, fmi2DoStepStatus, &mut st) },
+        fmi2Error
+    );
     fmu.expect_error(&["fmi2GetStatus"]);
     fmu.restart();
-    assert_eq!(unsafe { fmi2_get_integer_status::<Toy>(fmu.c, fmi2DoStepStatus, &mut i) }, fmi2Error);
+    assert_eq!(
+        unsafe { fmi2_get_integer_status::<Toy>(fmu.c, fmi2DoStepStatus, &mut i) },
+        fmi2Error
+    );
     fmu.expect_error(&["fmi2GetIntegerStatus"]);
     fmu.restart();
-    assert_eq!(unsafe { fmi2_get_string_status::<Toy>(fmu.c, fmi2PendingStatus, &mut s) }, fmi2Error);
+    assert_eq!(
+        unsafe { fmi2_get_string_status::<Toy>(fmu.c, fmi2PendingStatus, &mut s) },
+        fmi2Error
+    );
     fmu.expect_error(&["fmi2GetStringStatus"]);
     fmu.restart();
-    assert_eq!(unsafe { fmi2_get_real_status::<Toy>(fmu.c, fmi2DoStepStatus, &mut x) }, fmi2Error);
+    assert_eq!(
+        unsafe { fmi2_get_real_status::<Toy>(fmu.c, fmi2DoStepStatus, &mut x) },
+        fmi2Error
+    );
     fmu.expect_error(&["fmi2GetRealStatus"]);
 }
 
@@ -1036,7 +1160,10 @@ fn get_string_buffer_lives_until_the_next_call() {
     let fmu = Fmu::new();
     let label = cs("first label");
     let p = label.as_ptr();
-    assert_eq!(unsafe { fmi2_set_string::<Toy>(fmu.c, &vr::LABEL, 1, &p) }, fmi2OK);
+    assert_eq!(
+        unsafe { fmi2_set_string::<Toy>(fmu.c, &vr::LABEL, 1, &p) },
+        fmi2OK
+    );
     drop(label);
     fmu.init(0.0, None);
     let (s, a) = fmu.get_strings(&[vr::LABEL, vr::RESOURCES, vr::LABEL]);
@@ -1044,7 +1171,10 @@ fn get_string_buffer_lives_until_the_next_call() {
     // Other calls in between do not disturb the buffer.
     assert_eq!(fmu.step(0.0, 0.1), fmi2OK);
     let read = |p: fmi2String| unsafe { CStr::from_ptr(p) }.to_str().unwrap().to_string();
-    assert_eq!([read(a[0]), read(a[1]), read(a[2])], ["first label", "", "first label"]);
+    assert_eq!(
+        [read(a[0]), read(a[1]), read(a[2])],
+        ["first label", "", "first label"]
+    );
     let (s, b) = fmu.get_strings(&[vr::LABEL]);
     assert_eq!(s, fmi2OK);
     assert_eq!(read(b[0]), "first label");
@@ -1105,13 +1235,28 @@ fn foreign_fmu_states_are_refused() {
     // A state of another FMU type.
     let sink = Sink::default();
     let cb = callbacks(&sink);
-    let (name, guid) = (cs("counter"), cs(&crate::description::guid(&Counter::model_info())));
+    let (name, guid) = (
+        cs("counter"),
+        cs(&crate::description::guid(&Counter::model_info())),
+    );
     let other = unsafe {
-        fmi2_instantiate::<Counter>(&COUNTER, name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), null(), &cb, 0, 0)
+        fmi2_instantiate::<Counter>(
+            &COUNTER,
+            name.as_ptr(),
+            fmi2CoSimulation,
+            guid.as_ptr(),
+            null(),
+            &cb,
+            0,
+            0,
+        )
     };
     assert!(!other.is_null());
     let mut foreign: fmi2FMUstate = null_mut();
-    assert_eq!(unsafe { fmi2_get_fmu_state::<Counter>(other, &mut foreign) }, fmi2OK);
+    assert_eq!(
+        unsafe { fmi2_get_fmu_state::<Counter>(other, &mut foreign) },
+        fmi2OK
+    );
     assert_eq!(unsafe { fmi2_set_fmu_state::<Toy>(fmu.c, foreign) }, fmi2Error);
     fmu.expect_error(&["fmi2SetFMUstate", "another FMU"]);
     fmu.restart();
@@ -1131,7 +1276,10 @@ fn foreign_fmu_states_are_refused() {
 
 fn serialize_state(fmu: &Fmu, state: fmi2FMUstate, extra: usize) -> Vec<u8> {
     let mut size = 0usize;
-    assert_eq!(unsafe { fmi2_serialized_fmu_state_size::<Toy>(fmu.c, state, &mut size) }, fmi2OK);
+    assert_eq!(
+        unsafe { fmi2_serialized_fmu_state_size::<Toy>(fmu.c, state, &mut size) },
+        fmi2OK
+    );
     assert!(size > 0);
     let mut buf = vec![0xAAu8; size + extra];
     let s = unsafe { fmi2_serialize_fmu_state::<Toy>(fmu.c, state, buf.as_mut_ptr().cast(), buf.len()) };
@@ -1142,7 +1290,8 @@ fn serialize_state(fmu: &Fmu, state: fmi2FMUstate, extra: usize) -> Vec<u8> {
 
 fn deserialize_state(fmu: &Fmu, bytes: &[u8]) -> (fmi2Status, fmi2FMUstate) {
     let mut state: fmi2FMUstate = null_mut();
-    let s = unsafe { fmi2_de_serialize_fmu_state::<Toy>(fmu.c, bytes.as_ptr().cast(), bytes.len(), &mut state) };
+    let s =
+        unsafe { fmi2_de_serialize_fmu_state::<Toy>(fmu.c, bytes.as_ptr().cast(), bytes.len(), &mut state) };
     (s, state)
 }
 
@@ -1168,7 +1317,10 @@ fn serialization_round_trip_is_bit_for_bit() {
     // The stop time travelled with the state.
     assert_eq!(fresh.step(22.0 * h, 10.0), fmi2Error);
     let mut restored = restored;
-    assert_eq!(unsafe { fmi2_free_fmu_state::<Toy>(fresh.c, &mut restored) }, fmi2OK);
+    assert_eq!(
+        unsafe { fmi2_free_fmu_state::<Toy>(fresh.c, &mut restored) },
+        fmi2OK
+    );
 
     // A buffer too small.
     let mut state: fmi2FMUstate = null_mut();
@@ -1204,7 +1356,10 @@ fn garbage_deserialization_is_an_error() {
     // A valid serialization of another FMU's state.
     let mut other_guid = good.clone();
     let g = toy_guid();
-    let pos = other_guid.windows(g.len()).position(|w| w == g.as_bytes()).unwrap();
+    let pos = other_guid
+        .windows(g.len())
+        .position(|w| w == g.as_bytes())
+        .unwrap();
     other_guid[pos + 1] = if other_guid[pos + 1] == b'0' { b'1' } else { b'0' };
     cases.push(("guid", other_guid));
     // Pseudo-random bytes (xorshift).
@@ -1296,11 +1451,23 @@ fn invalid_model_is_refused_at_instantiation() {
     let name = cs("b");
     let guid = cs("{x}");
     let c = unsafe {
-        fmi2_instantiate::<Broken>(&BROKEN, name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), null(), &cb, 0, 0)
+        fmi2_instantiate::<Broken>(
+            &BROKEN,
+            name.as_ptr(),
+            fmi2CoSimulation,
+            guid.as_ptr(),
+            null(),
+            &cb,
+            0,
+            0,
+        )
     };
     assert!(c.is_null());
     let logged = sink.0.lock().unwrap().clone();
     assert_eq!(logged.len(), 1);
-    assert!(logged[0].message.contains("invalid model description"), "{logged:?}");
+    assert!(
+        logged[0].message.contains("invalid model description"),
+        "{logged:?}"
+    );
     assert!(logged[0].message.contains("used twice"), "{logged:?}");
 }

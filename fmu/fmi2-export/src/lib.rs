@@ -24,8 +24,8 @@ pub use variables::{
 macro_rules! export_fmu {
     ($unit:ty) => {
         const _: () = {
-            use $crate::glue::*;
             use ::std::ffi::c_char;
+            use $crate::glue::*;
 
             static MODEL: ModelCache<$unit> = ModelCache::new();
 

@@ -32,12 +32,13 @@ pub fn resource_dir_from_uri(uri: &str) -> Result<Option<PathBuf>, String> {
         rest
     };
     if !path.starts_with('/') {
-        return Err(format!("resource location '{uri}' does not name an absolute path"));
+        return Err(format!(
+            "resource location '{uri}' does not name an absolute path"
+        ));
     }
     let bytes: Vec<u8> = percent_encoding::percent_decode_str(path).collect();
-    let mut decoded = bytes_to_path(bytes).map_err(|()| {
-        format!("resource location '{uri}' does not decode to a valid path")
-    })?;
+    let mut decoded = bytes_to_path(bytes)
+        .map_err(|()| format!("resource location '{uri}' does not decode to a valid path"))?;
     while decoded.len() > 1 && decoded.ends_with(b"/") {
         decoded.pop();
     }

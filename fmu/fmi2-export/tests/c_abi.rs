@@ -77,7 +77,8 @@ unsafe extern "C" fn logger(
     MESSAGES.lock().unwrap().push((status, category, message));
 }
 
-type Fixed = unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, *const c_char);
+type Fixed =
+    unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, *const c_char);
 type Variadic = unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, ...);
 
 type Instantiate = unsafe extern "C" fn(
@@ -133,7 +134,15 @@ fn exported_symbols_drive_a_simulation() {
         let name = CString::new("i1").unwrap();
         let guid = CString::new(fmi2_export::guid(&Integrator::model_info())).unwrap();
         let res = CString::new("file:///tmp/res%20dir/").unwrap();
-        let c = instantiate(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), res.as_ptr(), &callbacks, 0, 1);
+        let c = instantiate(
+            name.as_ptr(),
+            fmi2CoSimulation,
+            guid.as_ptr(),
+            res.as_ptr(),
+            &callbacks,
+            0,
+            1,
+        );
         assert!(!c.is_null(), "{:?}", MESSAGES.lock().unwrap());
         assert_eq!(setup(c, 0, 0.0, 0.0, 1, 1.0), fmi2OK);
         assert_eq!(enter(c), fmi2OK);
@@ -146,16 +155,30 @@ fn exported_symbols_drive_a_simulation() {
         // gain 2 and u 1 are the start values the glue applied.
         assert!((y - 2.0).abs() < 1e-12, "y = {y}");
         assert_eq!(set_real(c, &1, 1, &f64::NAN), fmi2Error);
-        assert_eq!(terminate(c), fmi2Error, "the instance is in the error state after fmi2Error");
+        assert_eq!(
+            terminate(c),
+            fmi2Error,
+            "the instance is in the error state after fmi2Error"
+        );
         free(c);
         free(null_mut());
 
         let wrong = CString::new("{wrong}").unwrap();
-        let c = instantiate(name.as_ptr(), fmi2CoSimulation, wrong.as_ptr(), null(), &callbacks, 0, 0);
+        let c = instantiate(
+            name.as_ptr(),
+            fmi2CoSimulation,
+            wrong.as_ptr(),
+            null(),
+            &callbacks,
+            0,
+            0,
+        );
         assert!(c.is_null());
     }
     let messages = MESSAGES.lock().unwrap().clone();
-    assert!(messages.iter().any(|(s, c, m)| *s == fmi2OK && c == "logEvents" && m == "stepped"));
+    assert!(messages
+        .iter()
+        .any(|(s, c, m)| *s == fmi2OK && c == "logEvents" && m == "stepped"));
     assert!(messages
         .iter()
         .any(|(s, _, m)| *s == fmi2Error && m.contains("fmi2SetReal") && m.contains("'u'")));

@@ -34,7 +34,11 @@ fn cfd_file(dir: &std::path::Path) -> std::path::PathBuf {
         .map(|j| {
             let side = if j % 2 == 0 { "left" } else { "right" };
             let k = j / 2;
-            (side, 0.24 * ((k % 12) as f64 + 0.5) / 12.0, 3.5 * ((k / 12) as f64 + 0.5) / 20.0)
+            (
+                side,
+                0.24 * ((k % 12) as f64 + 0.5) / 12.0,
+                3.5 * ((k / 12) as f64 + 0.5) / 20.0,
+            )
         })
         .collect();
     let mut text = String::from("time");
@@ -50,7 +54,8 @@ fn cfd_file(dir: &std::path::Path) -> std::path::PathBuf {
         let t = n as f64 * 5e-5;
         write!(text, "{t}").unwrap();
         for (j, p) in pts.iter().enumerate() {
-            let v = -400.0 * (1.0 - p.2 / 3.5) + 150.0 * (2.0 * std::f64::consts::PI * (14.0 * t - p.2 / 3.0) + j as f64 * 0.1).sin();
+            let v = -400.0 * (1.0 - p.2 / 3.5)
+                + 150.0 * (2.0 * std::f64::consts::PI * (14.0 * t - p.2 / 3.0) + j as f64 * 0.1).sin();
             write!(text, ",{v:.3}").unwrap();
         }
         text.push('\n');
@@ -75,14 +80,18 @@ fn bench(c: &mut Criterion) {
         g.bench_with_input(BenchmarkId::new("cfd_file", integrator), &integrator, |b, _| {
             b.iter_batched(|| initialised.clone(), |mut w| run(&mut w), BatchSize::SmallInput)
         });
-        g.bench_with_input(BenchmarkId::new("synthetic", integrator), &integrator, |b, &integrator| {
-            b.iter(|| {
-                let mut w = Windshield::default();
-                w.params.integrator = integrator.into();
-                w.initialize(&Environment::default(), &NoLog).unwrap();
-                run(&mut w)
-            })
-        });
+        g.bench_with_input(
+            BenchmarkId::new("synthetic", integrator),
+            &integrator,
+            |b, &integrator| {
+                b.iter(|| {
+                    let mut w = Windshield::default();
+                    w.params.integrator = integrator.into();
+                    w.initialize(&Environment::default(), &NoLog).unwrap();
+                    run(&mut w)
+                })
+            },
+        );
     }
     g.finish();
 }

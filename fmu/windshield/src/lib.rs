@@ -154,7 +154,8 @@ impl Unit for Windshield {
     }
 
     fn set_real(&mut self, vr: ValueReference, value: f64) -> UnitResult<()> {
-        let is_input = (vr::SPEED..=vr::BASE_VZ).contains(&vr) || indexed(vr, vr::P_IN, 100, MAX_POINTS).is_some();
+        let is_input =
+            (vr::SPEED..=vr::BASE_VZ).contains(&vr) || indexed(vr, vr::P_IN, 100, MAX_POINTS).is_some();
         let Some(field) = real_field!(self, vr, mut) else {
             return Err(read_only(vr));
         };
@@ -171,7 +172,10 @@ impl Unit for Windshield {
             vr::N_MODES => Ok(p.n_modes),
             vr::POSITION => Ok(p.position),
             vr::SEED => Ok(p.seed),
-            vr::STEPS => Ok(self.model.as_ref().map_or(0, |m| m.steps().min(i32::MAX as u64) as i32)),
+            vr::STEPS => Ok(self
+                .model
+                .as_ref()
+                .map_or(0, |m| m.steps().min(i32::MAX as u64) as i32)),
             _ if (vr::MP_POINT + 1..=vr::MP_POINT + MEASURING_POINTS as u32).contains(&vr) => {
                 Ok(p.mp_point[(vr - vr::MP_POINT - 1) as usize])
             }

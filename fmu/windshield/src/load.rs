@@ -24,7 +24,12 @@ impl Projection {
     /// φ_i(k)/M_i for the modes and s_k/b for the reaction channel.
     pub fn new(data: &ModalData, n_modes: usize, width: f64) -> Self {
         let mut rows: Vec<Vec<f64>> = (0..n_modes)
-            .map(|i| data.points.iter().map(|p| p.phi[i] / data.modes[i].modal_mass_kg).collect())
+            .map(|i| {
+                data.points
+                    .iter()
+                    .map(|p| p.phi[i] / data.modes[i].modal_mass_kg)
+                    .collect()
+            })
             .collect();
         rows.push(data.points.iter().map(|p| p.s / width).collect());
         Self { n_modes, rows }
@@ -81,7 +86,9 @@ impl SampledLoad {
         // For each side: G (channels × aero points of that side) = proj · diag(−S) · W.
         let mut g_side: Vec<(Vec<usize>, Vec<Vec<f64>>)> = Vec::new();
         for side in Side::BOTH {
-            let idx: Vec<usize> = (0..record.side.len()).filter(|&j| record.side[j] == side).collect();
+            let idx: Vec<usize> = (0..record.side.len())
+                .filter(|&j| record.side[j] == side)
+                .collect();
             let coords: Vec<(f64, f64)> = idx.iter().map(|&j| record.coords[j]).collect();
             let w = area_unit_weights(surface, &data.points, &coords, GRID_SPACING)?;
             let mut g = vec![vec![0.0; idx.len()]; nc];
@@ -106,7 +113,10 @@ impl SampledLoad {
         }
         let times = &record.times;
         let dt = (times[times.len() - 1] - times[0]) / (times.len() - 1) as f64;
-        let uniform = times.iter().enumerate().all(|(i, &t)| (t - (times[0] + i as f64 * dt)).abs() <= 1e-9 * dt);
+        let uniform = times
+            .iter()
+            .enumerate()
+            .all(|(i, &t)| (t - (times[0] + i as f64 * dt)).abs() <= 1e-9 * dt);
         Ok(Self {
             times: times.clone(),
             values,
@@ -303,7 +313,12 @@ const PROCESSES: usize = 1 + SYNTHETIC_BANDS;
 
 impl SyntheticLoad {
     /// Build the generator for the given modal data and surface.
-    pub fn new(spec: SyntheticSpec, data: &ModalData, proj: &Projection, surface: Surface) -> Result<Self, String> {
+    pub fn new(
+        spec: SyntheticSpec,
+        data: &ModalData,
+        proj: &Projection,
+        surface: Surface,
+    ) -> Result<Self, String> {
         let nc = proj.channels();
         let intensity = spec.scale * position_factor(spec.position);
         let mut mean = vec![0.0; 2 * nc];
@@ -326,7 +341,11 @@ impl SyntheticLoad {
         }
         let template = BandLimitedNoise::new(SYNTHETIC_BAND.0, SYNTHETIC_BAND.1, spec.dt, spec.seed)?;
         let noise = (0..2 * PROCESSES)
-            .map(|r| template.fork(splitmix(splitmix(splitmix(spec.seed) ^ spec.position as u64) ^ r as u64)))
+            .map(|r| {
+                template.fork(splitmix(
+                    splitmix(splitmix(spec.seed) ^ spec.position as u64) ^ r as u64,
+                ))
+            })
             .collect();
         Ok(Self {
             t0: spec.t0,
@@ -452,7 +471,9 @@ mod tests {
         let proj = Projection::new(&data, 6, surface().width);
         // A uniform 100 Pa on the left part only, at CFD points on a 6 × 10 grid.
         let mut text = String::from("time");
-        let pts: Vec<(f64, f64)> = (0..60).map(|j| (0.02 + 0.04 * (j % 6) as f64, 0.175 + 0.35 * (j / 6) as f64)).collect();
+        let pts: Vec<(f64, f64)> = (0..60)
+            .map(|j| (0.02 + 0.04 * (j % 6) as f64, 0.175 + 0.35 * (j / 6) as f64))
+            .collect();
         for j in 0..60 {
             text.push_str(&format!(",p{j}"));
         }
@@ -468,8 +489,17 @@ mod tests {
         let mut out = vec![0.0; 14];
         load.add_to(0.5, &mut out);
         for i in 0..6 {
-            let expected: f64 = data.points.iter().map(|p| -p.phi[i] * p.area * 100.0).sum::<f64>() / data.modes[i].modal_mass_kg;
-            assert!((out[i] - expected).abs() < 1e-9 * expected.abs().max(1.0), "mode {i}: {} vs {expected}", out[i]);
+            let expected: f64 = data
+                .points
+                .iter()
+                .map(|p| -p.phi[i] * p.area * 100.0)
+                .sum::<f64>()
+                / data.modes[i].modal_mass_kg;
+            assert!(
+                (out[i] - expected).abs() < 1e-9 * expected.abs().max(1.0),
+                "mode {i}: {} vs {expected}",
+                out[i]
+            );
             assert_eq!(out[7 + i], 0.0, "right side must see nothing");
         }
         let reaction: f64 = data.points.iter().map(|p| -p.area * 100.0 * p.s / 0.24).sum();
@@ -489,7 +519,8 @@ mod tests {
     fn sampled_load_interpolates_and_repeats() {
         let data = default_data();
         let proj = Projection::new(&data, 1, 0.24);
-        let rec = PressureRecord::parse("time,a\nside,left\ns_m,0.1\nh_m,1\n0,0\n1,10\n2,0\n", "p.csv").unwrap();
+        let rec =
+            PressureRecord::parse("time,a\nside,left\ns_m,0.1\nh_m,1\n0,0\n1,10\n2,0\n", "p.csv").unwrap();
         let load = SampledLoad::from_record(&rec, &data, &proj, surface(), true, "p.csv").unwrap();
         let at = |t: f64| {
             let mut o = vec![0.0; 4];

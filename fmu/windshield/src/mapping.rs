@@ -106,7 +106,10 @@ mod tests {
         let aero = [(0.25, 0.5), (0.75, 0.5), (0.25, 1.5), (0.75, 1.5)];
         let w = area_unit_weights(surface, &units, &aero, 0.01).unwrap();
         let p = [100.0, 300.0, -50.0, -150.0];
-        let pbar: Vec<f64> = w.iter().map(|row| row.iter().zip(&p).map(|(a, b)| a * b).sum()).collect();
+        let pbar: Vec<f64> = w
+            .iter()
+            .map(|row| row.iter().zip(&p).map(|(a, b)| a * b).sum())
+            .collect();
         // Eq. 1 by hand: each half averages its two equal quarters.
         assert!((pbar[0] - 200.0).abs() < 1e-9, "{pbar:?}");
         assert!((pbar[1] + 100.0).abs() < 1e-9, "{pbar:?}");
@@ -136,8 +139,12 @@ mod tests {
             width: 0.24,
             height: 3.5,
         };
-        let units: Vec<TestPoint> = (0..20).map(|k| unit(0.03 + 0.06 * (k % 4) as f64, 0.35 + 0.7 * (k / 4) as f64)).collect();
-        let aero: Vec<(f64, f64)> = (0..37).map(|j| (0.24 * ((j * 7) % 37) as f64 / 37.0, 3.5 * j as f64 / 37.0)).collect();
+        let units: Vec<TestPoint> = (0..20)
+            .map(|k| unit(0.03 + 0.06 * (k % 4) as f64, 0.35 + 0.7 * (k / 4) as f64))
+            .collect();
+        let aero: Vec<(f64, f64)> = (0..37)
+            .map(|j| (0.24 * ((j * 7) % 37) as f64 / 37.0, 3.5 * j as f64 / 37.0))
+            .collect();
         let w = area_unit_weights(surface, &units, &aero, GRID_SPACING).unwrap();
         for row in &w {
             assert!((row.iter().sum::<f64>() - 1.0).abs() < 1e-12);

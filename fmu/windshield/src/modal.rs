@@ -61,7 +61,9 @@ fn number(file: &str, line: u64, column: &str, cell: &str) -> Result<f64, String
     if v.is_finite() {
         Ok(v)
     } else {
-        Err(format!("{file}, line {line}: column '{column}' = '{cell}' is not finite"))
+        Err(format!(
+            "{file}, line {line}: column '{column}' = '{cell}' is not finite"
+        ))
     }
 }
 
@@ -74,15 +76,26 @@ impl ModalData {
     pub fn from_folder(folder: &Path) -> Result<Self, String> {
         let read = |name: &str| {
             let path = folder.join(name);
-            std::fs::read_to_string(&path).map_err(|e| format!("cannot read modal data '{}': {e}", path.display()))
+            std::fs::read_to_string(&path)
+                .map_err(|e| format!("cannot read modal data '{}': {e}", path.display()))
         };
         let modes_name = folder.join("modes.csv").display().to_string();
         let shapes_name = folder.join("shapes.csv").display().to_string();
-        Self::parse(&read("modes.csv")?, &modes_name, &read("shapes.csv")?, &shapes_name)
+        Self::parse(
+            &read("modes.csv")?,
+            &modes_name,
+            &read("shapes.csv")?,
+            &shapes_name,
+        )
     }
 
     /// Parse the two files' texts; `*_name` are used in error messages.
-    pub fn parse(modes_csv: &str, modes_name: &str, shapes_csv: &str, shapes_name: &str) -> Result<Self, String> {
+    pub fn parse(
+        modes_csv: &str,
+        modes_name: &str,
+        shapes_csv: &str,
+        shapes_name: &str,
+    ) -> Result<Self, String> {
         let modes = parse_modes(modes_csv, modes_name)?;
         let points = parse_shapes(shapes_csv, shapes_name, modes.len())?;
         Ok(Self { modes, points })
@@ -201,7 +214,10 @@ fn parse_modes(text: &str, file: &str) -> Result<Vec<Mode>, String> {
 fn parse_shapes(text: &str, file: &str, n_modes: usize) -> Result<Vec<TestPoint>, String> {
     let mut rdr = reader(text);
     let header = rdr.headers().map_err(|e| format!("{file}: {e}"))?.clone();
-    let mut expected: Vec<String> = ["point", "s_m", "h_m", "area_m2"].iter().map(|s| s.to_string()).collect();
+    let mut expected: Vec<String> = ["point", "s_m", "h_m", "area_m2"]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
     expected.extend((1..=n_modes).map(|i| format!("phi_{i}")));
     check_header(file, &header, &expected)?;
     let mut points = Vec::new();
@@ -275,8 +291,17 @@ pub const DEFAULT_LAYOUT: DefaultLayout = DefaultLayout {
 
 /// (across-gap order n, height order m) of each Table 1 mode: modes 1–5 follow f² ≈ 119.0 + 24.75 m²
 /// with X₁, modes 6–9 follow f² ≈ 764.7 + 48.1 m² with X₂.
-pub const DEFAULT_SHAPE_ORDERS: [(usize, usize); 9] =
-    [(1, 1), (1, 2), (1, 3), (1, 4), (1, 5), (2, 1), (2, 2), (2, 3), (2, 4)];
+pub const DEFAULT_SHAPE_ORDERS: [(usize, usize); 9] = [
+    (1, 1),
+    (1, 2),
+    (1, 3),
+    (1, 4),
+    (1, 5),
+    (2, 1),
+    (2, 2),
+    (2, 3),
+    (2, 4),
+];
 
 /// The bundled default: Table 1 modes with shapes φ(s,h) = sin(nπs/b)·sin(mπh/H) at cell centres.
 pub fn default_data() -> ModalData {
@@ -321,7 +346,8 @@ pub fn default_data() -> ModalData {
 }
 
 /// The comment written at the top of the bundled default files.
-pub const DEFAULT_COMMENT: &str = "railcosim windshield default modal data (ASSUMED shapes, measured frequencies).
+pub const DEFAULT_COMMENT: &str =
+    "railcosim windshield default modal data (ASSUMED shapes, measured frequencies).
 Frequencies and damping ratios: seed 000 Table 1 (hammer test, LMS PolyMAX).
 Mode shapes: SYNTHESISED phi = sin(n*pi*s/b)*sin(m*pi*h/H), b = 0.24 m, H = 3.5 m,
 4 columns x 5 rows of test points at cell centres; modal mass = sum of 21.6 kg/m2 * area * phi^2.
@@ -387,9 +413,18 @@ mod tests {
     fn default_frequencies_follow_the_documented_fits() {
         // The shape orders are assigned so that f² is close to the two quadratic fits.
         for (i, &(n, m)) in DEFAULT_SHAPE_ORDERS.iter().enumerate() {
-            let fit = if n == 1 { 119.0 + 24.75 * (m * m) as f64 } else { 764.7 + 48.1 * (m * m) as f64 };
+            let fit = if n == 1 {
+                119.0 + 24.75 * (m * m) as f64
+            } else {
+                764.7 + 48.1 * (m * m) as f64
+            };
             let f = SEED_TABLE_1[i].0;
-            assert!((f * f / fit - 1.0).abs() < 0.10, "mode {}: f² = {}, fit {fit}", i + 1, f * f);
+            assert!(
+                (f * f / fit - 1.0).abs() < 0.10,
+                "mode {}: f² = {}, fit {fit}",
+                i + 1,
+                f * f
+            );
         }
     }
 
@@ -398,18 +433,36 @@ mod tests {
         let shapes = include_str!("../resources/modal/shapes.csv");
         let bad = [
             ("mode,frequency_hz,damping_ratio\n1,12,0.05\n", "header must be"),
-            ("mode,frequency_hz,damping_ratio,modal_mass_kg\n1,12,-0.05,4\n", "damping_ratio must be ≥ 0"),
-            ("mode,frequency_hz,damping_ratio,modal_mass_kg\n1,abc,0.05,4\n", "line 2"),
-            ("mode,frequency_hz,damping_ratio,modal_mass_kg\n2,12,0.05,4\n", "numbered"),
+            (
+                "mode,frequency_hz,damping_ratio,modal_mass_kg\n1,12,-0.05,4\n",
+                "damping_ratio must be ≥ 0",
+            ),
+            (
+                "mode,frequency_hz,damping_ratio,modal_mass_kg\n1,abc,0.05,4\n",
+                "line 2",
+            ),
+            (
+                "mode,frequency_hz,damping_ratio,modal_mass_kg\n2,12,0.05,4\n",
+                "numbered",
+            ),
             ("mode,frequency_hz,damping_ratio,modal_mass_kg\n", "no modes"),
-            ("mode,frequency_hz,damping_ratio,modal_mass_kg\n1,0,0.05,4\n", "frequency_hz must be > 0"),
+            (
+                "mode,frequency_hz,damping_ratio,modal_mass_kg\n1,0,0.05,4\n",
+                "frequency_hz must be > 0",
+            ),
         ];
         for (modes, needle) in bad {
             let e = ModalData::parse(modes, "m.csv", shapes, "s.csv").unwrap_err();
             assert!(e.contains(needle) && e.contains("m.csv"), "{e}");
         }
         let modes = include_str!("../resources/modal/modes.csv");
-        let e = ModalData::parse(modes, "m.csv", "point,s_m,h_m,area_m2,phi_1\n1,0,0,1,1\n", "s.csv").unwrap_err();
+        let e = ModalData::parse(
+            modes,
+            "m.csv",
+            "point,s_m,h_m,area_m2,phi_1\n1,0,0,1,1\n",
+            "s.csv",
+        )
+        .unwrap_err();
         assert!(e.contains("s.csv") && e.contains("header"), "{e}");
         let short = shapes.replacen("0.041999999999999996", "-0.04", 1);
         let e = ModalData::parse(modes, "m.csv", &short, "s.csv").unwrap_err();

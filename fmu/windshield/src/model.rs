@@ -147,7 +147,8 @@ impl Ode for Forcing<'_> {
             for (i, o) in self.osc.iter().enumerate() {
                 d[i] = x[n + i];
                 // Eq. 19: ÿ = f/M − 2ζω ẏ − ω² y.
-                d[n + i] = a[side * (n + 1) + i] - 2.0 * o.zeta * o.omega * x[n + i] - o.omega * o.omega * x[i];
+                d[n + i] =
+                    a[side * (n + 1) + i] - 2.0 * o.zeta * o.omega * x[n + i] - o.omega * o.omega * x[i];
             }
         }
     }
@@ -246,10 +247,16 @@ impl Model {
             }
         }
         if p.rtol > 0.1 {
-            return Err(fail(format!("parameter rtol = {} is too loose (at most 0.1)", p.rtol)));
+            return Err(fail(format!(
+                "parameter rtol = {} is too loose (at most 0.1)",
+                p.rtol
+            )));
         }
         if p.position < 1 {
-            return Err(fail(format!("parameter position must be ≥ 1 (gangway index), got {}", p.position)));
+            return Err(fail(format!(
+                "parameter position must be ≥ 1 (gangway index), got {}",
+                p.position
+            )));
         }
         let (mut synthetic, mut from_file) = (false, false);
         for token in p.load_source.split(['+', ',']).map(str::trim) {
@@ -312,7 +319,11 @@ impl Model {
         }
         for (i, m) in data.modes.iter().enumerate() {
             if m.damping_ratio >= 1.0 {
-                log.warning(&format!("mode {} has damping ratio {} ≥ 1 (overdamped)", i + 1, m.damping_ratio));
+                log.warning(&format!(
+                    "mode {} has damping ratio {} ≥ 1 (overdamped)",
+                    i + 1,
+                    m.damping_ratio
+                ));
             }
         }
         if data.points.len() < MAX_POINTS {
@@ -362,12 +373,15 @@ impl Model {
         };
         let file = if from_file {
             if p.pressure_file.is_empty() {
-                return Err(fail("load_source contains 'file' but parameter pressure_file is empty".into()));
+                return Err(fail(
+                    "load_source contains 'file' but parameter pressure_file is empty".into(),
+                ));
             }
             let path = resolve(&p.pressure_file, env);
             let record = PressureRecord::from_file(&path).map_err(fail)?;
             let name = path.display().to_string();
-            let load = SampledLoad::from_record(&record, &data, &proj, surface, p.pressure_repeat, &name).map_err(fail)?;
+            let load = SampledLoad::from_record(&record, &data, &proj, surface, p.pressure_repeat, &name)
+                .map_err(fail)?;
             if load.span().0 > env.start_time {
                 return Err(fail(format!(
                     "{name}: the record starts at {} s, after the start time {} s",
@@ -377,7 +391,10 @@ impl Model {
             }
             for side in Side::BOTH {
                 if !record.side.contains(&side) {
-                    log.warning(&format!("{name}: no points on the {} part: it gets no file load", side.name()));
+                    log.warning(&format!(
+                        "{name}: no points on the {} part: it gets no file load",
+                        side.name()
+                    ));
                 }
             }
             Some(load)
@@ -399,7 +416,9 @@ impl Model {
             },
             "exact" => Integrator::Exact { cache: Vec::new() },
             other => {
-                return Err(fail(format!("parameter integrator must be 'rk45' or 'exact', got '{other}'")));
+                return Err(fail(format!(
+                    "parameter integrator must be 'rk45' or 'exact', got '{other}'"
+                )));
             }
         };
         Ok(Self {
@@ -447,7 +466,13 @@ impl Model {
         let mut held = vec![0.0; 2 * nc];
         for (si, side) in Side::BOTH.iter().enumerate() {
             // F_k = −S_k·p_k (outer-minus-inner pressure pushes inwards).
-            let f: Vec<f64> = self.data.points.iter().zip(&u.p[si]).map(|(pt, pk)| -pt.area * pk).collect();
+            let f: Vec<f64> = self
+                .data
+                .points
+                .iter()
+                .zip(&u.p[si])
+                .map(|(pt, pk)| -pt.area * pk)
+                .collect();
             let out = &mut held[si * nc..(si + 1) * nc];
             self.proj.apply(&f, out);
             // Base motion normal to this part: u_b = n_y·dy.
@@ -467,10 +492,13 @@ impl Model {
     /// Advance from the current time to t_end with inputs held.
     pub fn step(&mut self, t_end: f64, u: &Inputs, p: &Parameters) -> UnitResult<()> {
         // The finest grid the step walks: load samples, or rk45's largest step.
-        let finest = [self.synthetic.as_ref().map(|_| p.load_dt), self.file.as_ref().and_then(SampledLoad::sample_interval)]
-            .into_iter()
-            .flatten()
-            .fold(RK45_H_MAX, f64::min);
+        let finest = [
+            self.synthetic.as_ref().map(|_| p.load_dt),
+            self.file.as_ref().and_then(SampledLoad::sample_interval),
+        ]
+        .into_iter()
+        .flatten()
+        .fold(RK45_H_MAX, f64::min);
         let internal = (t_end - self.t) / finest;
         if internal > MAX_INTERNAL_STEPS {
             return Err(fail(format!(
@@ -508,7 +536,9 @@ impl Model {
                     used.clone_from(&held);
                 }
                 if dopri.t() < t_end {
-                    dopri.advance_past(&forcing, t_end).map_err(|e| fail(e.to_string()))?;
+                    dopri
+                        .advance_past(&forcing, t_end)
+                        .map_err(|e| fail(e.to_string()))?;
                 }
                 dopri.interpolate(t_end, &mut self.x);
                 self.steps = dopri.stats().accepted;
@@ -560,7 +590,9 @@ impl Model {
             }
         }
         if !self.x.iter().all(|v| v.is_finite()) {
-            return Err(fail(format!("the modal state became non-finite at t = {t_end} s")));
+            return Err(fail(format!(
+                "the modal state became non-finite at t = {t_end} s"
+            )));
         }
         self.t = t_end;
         Ok(())

@@ -68,7 +68,9 @@ impl PressureRecord {
             .from_reader(text.as_bytes());
         let header = rdr.headers().map_err(|e| format!("{file}: {e}"))?.clone();
         if header.get(0) != Some("time") || header.len() < 2 {
-            return Err(format!("{file}: the header must be 'time,<point>,…' with at least one point"));
+            return Err(format!(
+                "{file}: the header must be 'time,<point>,…' with at least one point"
+            ));
         }
         let names: Vec<String> = header.iter().skip(1).map(str::to_string).collect();
         let n = names.len();
@@ -83,7 +85,10 @@ impl PressureRecord {
             let first = rec.get(0).unwrap_or("");
             let cells: Vec<&str> = rec.iter().skip(1).collect();
             if cells.len() != n {
-                return Err(format!("{file}, line {line}: {} values for {n} points", cells.len()));
+                return Err(format!(
+                    "{file}, line {line}: {} values for {n} points",
+                    cells.len()
+                ));
             }
             let numbers = |what: &str| -> Result<Vec<f64>, String> {
                 cells
@@ -124,7 +129,9 @@ impl PressureRecord {
                         .parse()
                         .ok()
                         .filter(|v: &f64| v.is_finite())
-                        .ok_or_else(|| format!("{file}, line {line}: time '{first}' is not a finite number"))?;
+                        .ok_or_else(|| {
+                            format!("{file}, line {line}: time '{first}' is not a finite number")
+                        })?;
                     if let Some(&last) = times.last() {
                         if t <= last {
                             return Err(format!(
@@ -141,7 +148,10 @@ impl PressureRecord {
             return Err(format!("{file}: missing the 'side', 's_m' or 'h_m' row"));
         };
         if times.len() < 2 {
-            return Err(format!("{file}: at least two samples are needed, found {}", times.len()));
+            return Err(format!(
+                "{file}: at least two samples are needed, found {}",
+                times.len()
+            ));
         }
         Ok(Self {
             names,
@@ -158,7 +168,8 @@ mod tests {
     #![allow(clippy::unwrap_used)]
     use super::*;
 
-    const GOOD: &str = "# two points\ntime,a,b\nside,left,right\ns_m,0.1,0.2\nh_m,1,2\n0,10,20\n0.001,11,21\n";
+    const GOOD: &str =
+        "# two points\ntime,a,b\nside,left,right\ns_m,0.1,0.2\nh_m,1,2\n0,10,20\n0.001,11,21\n";
 
     #[test]
     fn parses_points_and_samples() {
@@ -178,7 +189,10 @@ mod tests {
             ("time,a,b\nside,left,up\n", "'left' or 'right'"),
             (&GOOD.replace("0.001,11,21", "0,11,21"), "does not increase"),
             (&GOOD.replace("0.001,11,21", "0.001,11"), "1 values for 2 points"),
-            (&GOOD.replace("0.001,11,21", "0.001,11,NaN"), "not a finite number"),
+            (
+                &GOOD.replace("0.001,11,21", "0.001,11,NaN"),
+                "not a finite number",
+            ),
             (&GOOD.replace("0.001,11,21\n", ""), "two samples"),
         ];
         for (text, needle) in cases {

@@ -89,7 +89,14 @@ pub mod vr {
 
 const SIDES: [&str; 2] = ["left", "right"];
 
-fn real_parameter(name: &str, vr: u32, start: f64, unit: &str, min: Option<f64>, description: &str) -> Variable {
+fn real_parameter(
+    name: &str,
+    vr: u32,
+    start: f64,
+    unit: &str,
+    min: Option<f64>,
+    description: &str,
+) -> Variable {
     Variable::parameter(name, vr, Value::Real(start), description)
         .with_unit(unit)
         .with_range(min, None)
@@ -148,11 +155,41 @@ pub fn model_info() -> ModelInfo {
             .with_range(Some(1.0), Some(MAX_POINTS as f64)),
         );
     }
-    v.push(Variable::input("speed", vr::SPEED, 400.0 / 3.6, "m/s", "Train speed V; the synthetic load scales with 0.5*rho_air*V^2 (default 400 km/h, the seed case)"));
-    v.push(Variable::input("base.dy", vr::BASE_DY, 0.0, "m", "Lateral displacement of car j+1's front end relative to car j's rear end"));
-    v.push(Variable::input("base.dz", vr::BASE_DZ, 0.0, "m", "Vertical displacement of car j+1's front end relative to car j's rear end"));
-    v.push(Variable::input("base.vy", vr::BASE_VY, 0.0, "m/s", "Rate of base.dy"));
-    v.push(Variable::input("base.vz", vr::BASE_VZ, 0.0, "m/s", "Rate of base.dz"));
+    v.push(Variable::input(
+        "speed",
+        vr::SPEED,
+        400.0 / 3.6,
+        "m/s",
+        "Train speed V; the synthetic load scales with 0.5*rho_air*V^2 (default 400 km/h, the seed case)",
+    ));
+    v.push(Variable::input(
+        "base.dy",
+        vr::BASE_DY,
+        0.0,
+        "m",
+        "Lateral displacement of car j+1's front end relative to car j's rear end",
+    ));
+    v.push(Variable::input(
+        "base.dz",
+        vr::BASE_DZ,
+        0.0,
+        "m",
+        "Vertical displacement of car j+1's front end relative to car j's rear end",
+    ));
+    v.push(Variable::input(
+        "base.vy",
+        vr::BASE_VY,
+        0.0,
+        "m/s",
+        "Rate of base.dy",
+    ));
+    v.push(Variable::input(
+        "base.vz",
+        vr::BASE_VZ,
+        0.0,
+        "m/s",
+        "Rate of base.dz",
+    ));
     for (si, side) in SIDES.iter().enumerate() {
         for k in 1..=MAX_POINTS {
             v.push(Variable::input(
@@ -188,7 +225,14 @@ pub fn model_info() -> ModelInfo {
     }
     for j in 1..=MEASURING_POINTS {
         let side = SIDES[(j - 1) / 6];
-        v.push(Variable::output(format!("mp[{j}].v"), vr::MP_V + j as u32, "m/s", format!("Normal velocity at measuring point {j} (seed 000 Fig. 13, {side} part), positive outward")));
+        v.push(Variable::output(
+            format!("mp[{j}].v"),
+            vr::MP_V + j as u32,
+            "m/s",
+            format!(
+                "Normal velocity at measuring point {j} (seed 000 Fig. 13, {side} part), positive outward"
+            ),
+        ));
     }
     for (si, side) in SIDES.iter().enumerate() {
         for i in 1..=MAX_MODES {
@@ -200,9 +244,24 @@ pub fn model_info() -> ModelInfo {
             ));
         }
     }
-    v.push(Variable::output("Fy", vr::FY, "N", "Lateral force the windshield exerts on car j+1's front end (car j's rear end gets the opposite)"));
-    v.push(Variable::output("Fz", vr::FZ, "N", "Vertical force the windshield exerts on car j+1's front end (car j's rear end gets the opposite)"));
-    let mut steps = Variable::output("steps", vr::STEPS, "1", "Integrator steps taken so far (rk45: accepted steps; exact: sub-steps between load samples)");
+    v.push(Variable::output(
+        "Fy",
+        vr::FY,
+        "N",
+        "Lateral force the windshield exerts on car j+1's front end (car j's rear end gets the opposite)",
+    ));
+    v.push(Variable::output(
+        "Fz",
+        vr::FZ,
+        "N",
+        "Vertical force the windshield exerts on car j+1's front end (car j's rear end gets the opposite)",
+    ));
+    let mut steps = Variable::output(
+        "steps",
+        vr::STEPS,
+        "1",
+        "Integrator steps taken so far (rk45: accepted steps; exact: sub-steps between load samples)",
+    );
     steps.var_type = fmi2_export::VarType::Integer;
     steps.unit = None;
     steps.variability = Variability::Discrete;

@@ -12,14 +12,19 @@ use windshield::Windshield;
 const H: f64 = 1e-3;
 
 fn mp_vrs() -> Vec<u32> {
-    (1..=12).flat_map(|j| [vr::MP_W + j, vr::MP_V + j]).chain([vr::FY, vr::W + 6, vr::Q + 101]).collect()
+    (1..=12)
+        .flat_map(|j| [vr::MP_W + j, vr::MP_V + j])
+        .chain([vr::FY, vr::W + 6, vr::Q + 101])
+        .collect()
 }
 
 /// A harmonic pressure on the left part's units 1–20 and a lateral car-end motion, at step n.
 fn inputs(n: usize) -> (Vec<u32>, Vec<f64>) {
     let t = n as f64 * H;
     let mut vrs: Vec<u32> = (1..=20).map(|k| vr::P_IN + k).collect();
-    let mut vals: Vec<f64> = (1..=20).map(|k| 150.0 * (2.0 * std::f64::consts::PI * 13.0 * t + k as f64).sin()).collect();
+    let mut vals: Vec<f64> = (1..=20)
+        .map(|k| 150.0 * (2.0 * std::f64::consts::PI * 13.0 * t + k as f64).sin())
+        .collect();
     vrs.extend([vr::BASE_DY, vr::BASE_VY]);
     vals.extend([0.002 * (5.0 * t).sin(), 0.01 * (5.0 * t).cos()]);
     (vrs, vals)
@@ -73,10 +78,16 @@ fn normal_sequence_matches_the_rust_model() {
             w.do_step(n as f64 * H, H, &NoLog).unwrap();
             for (r, got) in mp_vrs().iter().zip(row) {
                 let want = w.get_real(*r).unwrap();
-                assert!((got - want).abs() <= 1e-12 * want.abs().max(1e-9), "{integrator} step {n} vr {r}: {got} vs {want}");
+                assert!(
+                    (got - want).abs() <= 1e-12 * want.abs().max(1e-9),
+                    "{integrator} step {n} vr {r}: {got} vs {want}"
+                );
             }
         }
-        assert!(via_c.last().unwrap()[10].abs() > 1e-6, "the response must not be trivial");
+        assert!(
+            via_c.last().unwrap()[10].abs() > 1e-6,
+            "the response must not be trivial"
+        );
     }
 }
 
@@ -129,12 +140,24 @@ fn misuse_is_answered_with_errors_and_log_messages() {
     let cases: Vec<(&str, Box<dyn Fn(fmi2Component) -> fmi2Status>, &str)> = vec![
         ("unknown", Box::new(|c| fmu.get_real(c, &[99_999]).0), "99999"),
         ("output", Box::new(|c| fmu.set_real(c, &[vr::FY], &[1.0])), "Fy"),
-        ("nan", Box::new(|c| fmu.set_real(c, &[vr::SPEED], &[f64::NAN])), "speed"),
-        ("inf", Box::new(|c| fmu.set_real(c, &[vr::P_IN + 3], &[f64::INFINITY])), "left.p[3]"),
+        (
+            "nan",
+            Box::new(|c| fmu.set_real(c, &[vr::SPEED], &[f64::NAN])),
+            "speed",
+        ),
+        (
+            "inf",
+            Box::new(|c| fmu.set_real(c, &[vr::P_IN + 3], &[f64::INFINITY])),
+            "left.p[3]",
+        ),
         ("h0", Box::new(|c| fmu.do_step(c, 0.0, 0.0)), "fmi2DoStep"),
         ("hneg", Box::new(|c| fmu.do_step(c, 0.0, -H)), "fmi2DoStep"),
         ("skip", Box::new(|c| fmu.do_step(c, 0.5, H)), "fmi2DoStep"),
-        ("fixed", Box::new(|c| fmu.set_integer(c, &[vr::N_MODES], &[3])), "n_modes"),
+        (
+            "fixed",
+            Box::new(|c| fmu.set_integer(c, &[vr::N_MODES], &[3])),
+            "n_modes",
+        ),
     ];
     for (name, call, needle) in cases {
         let c = start(&fmu, name, "exact");
@@ -198,7 +221,11 @@ fn fmu_state_round_trip_continues_bit_for_bit() {
         let first = run_c(&fmu, c, 150, 200);
         assert_eq!(fmu.set_state(c, state), fmi2OK);
         let again = run_c(&fmu, c, 150, 200);
-        assert_eq!(bits(&first), bits(&again), "{integrator}: restored state diverged");
+        assert_eq!(
+            bits(&first),
+            bits(&again),
+            "{integrator}: restored state diverged"
+        );
 
         // Serialise, restore into a second, fresh instance, continue there.
         let bytes = fmu.serialize(c, state);
@@ -207,7 +234,11 @@ fn fmu_state_round_trip_continues_bit_for_bit() {
         assert_eq!(s, fmi2OK);
         assert_eq!(fmu.set_state(other, restored), fmi2OK);
         let elsewhere = run_c(&fmu, other, 150, 200);
-        assert_eq!(bits(&first), bits(&elsewhere), "{integrator}: deserialised state diverged");
+        assert_eq!(
+            bits(&first),
+            bits(&elsewhere),
+            "{integrator}: deserialised state diverged"
+        );
         // Garbage is refused without harm.
         let (s, _) = fmu.deserialize(other, &bytes[..bytes.len() / 2]);
         assert_eq!(s, fmi2Error);

@@ -40,13 +40,26 @@ fn fmpy_validates_and_simulates_like_the_rust_model() {
     let (stop, step) = (0.5, 1e-3);
     let script = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fmpy_simulate.py");
     let status = Command::new(python())
-        .args([script, fmus[0].to_str().unwrap(), csv.to_str().unwrap(), &stop.to_string(), &step.to_string()])
+        .args([
+            script,
+            fmus[0].to_str().unwrap(),
+            csv.to_str().unwrap(),
+            &stop.to_string(),
+            &step.to_string(),
+        ])
         .status()
         .unwrap();
-    assert!(status.success(), "FMPy validation or simulation failed ({status})");
+    assert!(
+        status.success(),
+        "FMPy validation or simulation failed ({status})"
+    );
 
     let text = std::fs::read_to_string(&csv).unwrap();
-    let rows: Vec<Vec<f64>> = text.lines().skip(1).map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect();
+    let rows: Vec<Vec<f64>> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
     assert_eq!(rows.len(), 501, "FMPy records t = 0 and every step");
 
     // The same experiment on the Rust-side model: inputs set at each communication point.
@@ -58,7 +71,11 @@ fn fmpy_validates_and_simulates_like_the_rust_model() {
     };
     let set_inputs = |w: &mut Windshield, t: f64| {
         for k in 1..=20u32 {
-            w.set_real(vr::P_IN + k, 150.0 * (2.0 * std::f64::consts::PI * 13.0 * t + k as f64).sin()).unwrap();
+            w.set_real(
+                vr::P_IN + k,
+                150.0 * (2.0 * std::f64::consts::PI * 13.0 * t + k as f64).sin(),
+            )
+            .unwrap();
         }
     };
     set_inputs(&mut w, 0.0);
@@ -81,5 +98,8 @@ fn fmpy_validates_and_simulates_like_the_rust_model() {
     }
     assert!(scale > 1e-5, "trivial response");
     // numpy's and Rust's sin() may differ by an ulp in the input pressures; nothing else differs.
-    assert!(worst < 1e-9, "FMPy vs Rust model: worst relative difference {worst}");
+    assert!(
+        worst < 1e-9,
+        "FMPy vs Rust model: worst relative difference {worst}"
+    );
 }

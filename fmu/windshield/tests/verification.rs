@@ -22,7 +22,11 @@ fn sdof_data(dir: &Path) {
         format!("mode,frequency_hz,damping_ratio,modal_mass_kg\n1,{F_HZ},{ZETA},{M}\n"),
     )
     .unwrap();
-    std::fs::write(dir.join("shapes.csv"), format!("point,s_m,h_m,area_m2,phi_1\n1,0.12,1.75,{S},1\n")).unwrap();
+    std::fs::write(
+        dir.join("shapes.csv"),
+        format!("point,s_m,h_m,area_m2,phi_1\n1,0.12,1.75,{S},1\n"),
+    )
+    .unwrap();
 }
 
 fn env() -> Environment {
@@ -103,7 +107,8 @@ fn harmonic_steady_state_amplitude_and_phase_near_and_away_from_resonance() {
             let (amp, phase) = fit_harmonic(&ts, &xs, big_omega);
             // Closed form: F = −S·p (outer-minus-inner pressure pushes inwards).
             let f0 = S * p0 / M;
-            let expected_amp = f0 / ((w * w - big_omega * big_omega).powi(2) + (2.0 * ZETA * w * big_omega).powi(2)).sqrt();
+            let expected_amp =
+                f0 / ((w * w - big_omega * big_omega).powi(2) + (2.0 * ZETA * w * big_omega).powi(2)).sqrt();
             let lag = (2.0 * ZETA * w * big_omega).atan2(w * w - big_omega * big_omega);
             let expected_phase = (PI - lag).rem_euclid(2.0 * PI);
             let phase = phase.rem_euclid(2.0 * PI);
@@ -111,7 +116,10 @@ fn harmonic_steady_state_amplitude_and_phase_near_and_away_from_resonance() {
                 (amp / expected_amp - 1.0).abs() < 1e-4,
                 "{integrator}, Ω/ω = {ratio}: amplitude {amp} vs {expected_amp}"
             );
-            assert!((phase - expected_phase).abs() < 1e-4, "{integrator}, Ω/ω = {ratio}: phase {phase} vs {expected_phase}");
+            assert!(
+                (phase - expected_phase).abs() < 1e-4,
+                "{integrator}, Ω/ω = {ratio}: phase {phase} vs {expected_phase}"
+            );
         }
     }
 }
@@ -127,7 +135,10 @@ fn static_load_gives_f_over_m_omega_squared() {
         }
         let expected = S * 300.0 / (M * omega() * omega());
         let w = u.get_real(vr::W + 1).unwrap();
-        assert!((w / expected - 1.0).abs() < 1e-6, "{integrator}: {w} vs {expected}");
+        assert!(
+            (w / expected - 1.0).abs() < 1e-6,
+            "{integrator}: {w} vs {expected}"
+        );
         // At rest the reaction is the lever share s/b = 0.5 of the outward force along +y.
         let fy = u.get_real(vr::FY).unwrap();
         assert!((fy - 0.5 * S * 300.0).abs() < 1e-4, "{integrator}: Fy {fy}");
@@ -148,7 +159,8 @@ fn step_response_matches_closed_form() {
         for n in 0..2000 {
             u.do_step(n as f64 * h, h, &NoLog).unwrap();
             let t = (n + 1) as f64 * h;
-            let exact = q_st * (1.0 - (-ZETA * w * t).exp() * ((wd * t).cos() + ZETA * w / wd * (wd * t).sin()));
+            let exact =
+                q_st * (1.0 - (-ZETA * w * t).exp() * ((wd * t).cos() + ZETA * w / wd * (wd * t).sin()));
             worst = worst.max((u.get_real(vr::W + 1).unwrap() - exact).abs() / q_st);
         }
         assert!(worst < tol, "{integrator}: worst relative error {worst}");
@@ -184,7 +196,10 @@ fn free_decay_logarithmic_decrement() {
         }
         let delta = (peaks[0] / peaks[4]).ln() / 4.0;
         let expected = 2.0 * PI * ZETA / (1.0 - ZETA * ZETA).sqrt();
-        assert!((delta / expected - 1.0).abs() < 1e-3, "{integrator}: δ = {delta} vs {expected}");
+        assert!(
+            (delta / expected - 1.0).abs() < 1e-3,
+            "{integrator}: δ = {delta} vs {expected}"
+        );
     }
 }
 
@@ -200,7 +215,10 @@ fn base_motion_gives_the_quasi_static_modal_response() {
     let gamma = 1.0 * 21.6 * S * 0.12 / 0.24;
     let expected = gamma * 0.01 / M;
     assert!((u.get_real(vr::W + 1).unwrap() - expected).abs() < 1e-9);
-    assert!((u.get_real(vr::W + 201).unwrap() + expected).abs() < 1e-9, "right part moves inwards");
+    assert!(
+        (u.get_real(vr::W + 201).unwrap() + expected).abs() < 1e-9,
+        "right part moves inwards"
+    );
     let fy = u.get_real(vr::FY).unwrap();
     // Inertia has decayed to e^(−ζωt) ≈ 1e-8 of its start: Fy is the bellows stiffness alone.
     assert!((fy + 5e4 * 0.01).abs() < 1e-4, "Fy {fy}");
@@ -242,7 +260,10 @@ fn rk45_agrees_with_exact_on_the_seed_case_within_tolerance() {
         }
     }
     assert!(scale > 1e-4, "the seed case must move: max |w| = {scale}");
-    assert!(worst < 1e-5 * scale, "rk45 vs exact: {worst} against a response of {scale}");
+    assert!(
+        worst < 1e-5 * scale,
+        "rk45 vs exact: {worst} against a response of {scale}"
+    );
 }
 
 #[test]
@@ -271,14 +292,30 @@ fn seed_case_trends() {
     // mp 1, 4 (left) and 9, 12 (right) sit next to the end walls.
     for wall in [0, 3, 8, 11] {
         for inner in [1, 2, 4, 5, 6, 7, 9, 10] {
-            if (wall < 6) == (inner < 6) && (wall < 3 || (6..9).contains(&wall)) == (inner < 3 || (6..9).contains(&inner)) {
-                assert!(rms[wall] < rms[inner], "mp{} ({}) should move less than mp{} ({})", wall + 1, rms[wall], inner + 1, rms[inner]);
+            if (wall < 6) == (inner < 6)
+                && (wall < 3 || (6..9).contains(&wall)) == (inner < 3 || (6..9).contains(&inner))
+            {
+                assert!(
+                    rms[wall] < rms[inner],
+                    "mp{} ({}) should move less than mp{} ({})",
+                    wall + 1,
+                    rms[wall],
+                    inner + 1,
+                    rms[inner]
+                );
             }
         }
     }
     // Lower row (mp 4–6, 10–12) livelier than the upper row (1–3, 7–9).
     for j in [0, 1, 2, 6, 7, 8] {
-        assert!(rms[j + 3] > rms[j], "mp{} vs mp{}: {} / {}", j + 4, j + 1, rms[j + 3], rms[j]);
+        assert!(
+            rms[j + 3] > rms[j],
+            "mp{} vs mp{}: {} / {}",
+            j + 4,
+            j + 1,
+            rms[j + 3],
+            rms[j]
+        );
     }
 }
 
@@ -306,12 +343,24 @@ fn bad_parameters_fail_with_a_precise_reason() {
     let cases: Vec<(Box<dyn Fn(&mut Parameters)>, &str)> = vec![
         (Box::new(|p| p.n_modes = 10), "n_modes = 10"),
         (Box::new(|p| p.n_modes = 0), "n_modes = 0"),
-        (Box::new(|p| p.modal_data = "/nonexistent/modal".into()), "/nonexistent/modal/modes.csv"),
+        (
+            Box::new(|p| p.modal_data = "/nonexistent/modal".into()),
+            "/nonexistent/modal/modes.csv",
+        ),
         (Box::new(|p| p.integrator = "euler".into()), "'euler'"),
-        (Box::new(|p| p.load_source = "wind".into()), "unknown source 'wind'"),
-        (Box::new(|p| p.load_source = "file".into()), "pressure_file is empty"),
+        (
+            Box::new(|p| p.load_source = "wind".into()),
+            "unknown source 'wind'",
+        ),
+        (
+            Box::new(|p| p.load_source = "file".into()),
+            "pressure_file is empty",
+        ),
         (Box::new(|p| p.rtol = -1.0), "rtol must be > 0"),
-        (Box::new(|p| p.surface_density = 0.0), "surface_density must be > 0"),
+        (
+            Box::new(|p| p.surface_density = 0.0),
+            "surface_density must be > 0",
+        ),
         (Box::new(|p| p.mp_point[3] = 21), "mp[4].point = 21"),
         (Box::new(|p| p.position = 0), "position must be ≥ 1"),
         (Box::new(|p| p.load_dt = 0.01), "load_dt"),
@@ -321,26 +370,46 @@ fn bad_parameters_fail_with_a_precise_reason() {
         let mut u = Windshield::default();
         change(&mut u.params);
         let e = u.initialize(&env(), &NoLog).unwrap_err();
-        assert!(e.message.contains(needle), "expected '{needle}' in '{}'", e.message);
+        assert!(
+            e.message.contains(needle),
+            "expected '{needle}' in '{}'",
+            e.message
+        );
     }
     // Negative damping in the user's file, with file and line.
-    std::fs::write(dir.path().join("modes.csv"), "mode,frequency_hz,damping_ratio,modal_mass_kg\n1,12,-0.01,2\n").unwrap();
+    std::fs::write(
+        dir.path().join("modes.csv"),
+        "mode,frequency_hz,damping_ratio,modal_mass_kg\n1,12,-0.01,2\n",
+    )
+    .unwrap();
     let mut u = Windshield::default();
     u.params.modal_data = dir.path().display().to_string();
     u.params.n_modes = 1;
     let e = u.initialize(&env(), &NoLog).unwrap_err();
-    assert!(e.message.contains("modes.csv, line 2") && e.message.contains("damping_ratio"), "{}", e.message);
+    assert!(
+        e.message.contains("modes.csv, line 2") && e.message.contains("damping_ratio"),
+        "{}",
+        e.message
+    );
 }
 
 #[test]
 fn stepping_past_the_pressure_file_is_an_error_unless_repeated() {
     let dir = tempfile::tempdir().unwrap();
     let file = dir.path().join("p.csv");
-    std::fs::write(&file, "time,a\nside,right\ns_m,0.1\nh_m,1\n0,0\n0.01,100\n0.02,0\n").unwrap();
+    std::fs::write(
+        &file,
+        "time,a\nside,right\ns_m,0.1\nh_m,1\n0,0\n0.01,100\n0.02,0\n",
+    )
+    .unwrap();
     let mut u = sdof_unit(dir.path(), "exact", "file", Some(&file));
     u.do_step(0.0, 0.02, &NoLog).unwrap();
     let e = u.do_step(0.02, 0.01, &NoLog).unwrap_err();
-    assert!(e.message.contains("ends at 0.02 s") && e.message.contains("pressure_repeat"), "{}", e.message);
+    assert!(
+        e.message.contains("ends at 0.02 s") && e.message.contains("pressure_repeat"),
+        "{}",
+        e.message
+    );
     sdof_data(dir.path());
     let mut u = Windshield::default();
     u.params.modal_data = dir.path().display().to_string();
@@ -378,7 +447,14 @@ fn load_sources_add() {
         for n in 0..500 {
             u.do_step(n as f64 * 1e-3, 1e-3, &NoLog).unwrap();
         }
-        (1..=12).flat_map(|j| [u.get_real(vr::MP_W + j).unwrap(), u.get_real(vr::MP_V + j).unwrap()]).collect::<Vec<f64>>()
+        (1..=12)
+            .flat_map(|j| {
+                [
+                    u.get_real(vr::MP_W + j).unwrap(),
+                    u.get_real(vr::MP_V + j).unwrap(),
+                ]
+            })
+            .collect::<Vec<f64>>()
     };
     let all = run("file+synthetic", true);
     let file_only = run("file", false);
@@ -386,6 +462,9 @@ fn load_sources_add() {
     let inputs_only = run("inputs", true);
     for (k, x) in all.iter().enumerate() {
         let sum = file_only[k] + synthetic_only[k] + inputs_only[k];
-        assert!((x - sum).abs() < 1e-9 * x.abs().max(1e-6), "output {k}: {x} vs {sum}");
+        assert!(
+            (x - sum).abs() < 1e-9 * x.abs().max(1e-6),
+            "output {k}: {x} vs {sum}"
+        );
     }
 }
