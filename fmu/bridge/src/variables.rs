@@ -53,40 +53,8 @@ pub mod vr {
     pub const STEPS: u32 = 3901;
 }
 
-/// A Real parameter: value reference, name, unit, lower bound (exclusive unless noted), description.
-pub struct RealParameter {
-    /// Value reference.
-    pub vr: u32,
-    /// Variable name.
-    pub name: &'static str,
-    /// Unit.
-    pub unit: &'static str,
-    /// Smallest value the table advertises.
-    pub min: Option<f64>,
-    /// Description.
-    pub description: &'static str,
-}
-
-macro_rules! real_parameters {
-    ($($field:ident = $vr:expr, $name:expr, $unit:expr, $min:expr, $desc:expr;)*) => {
-        /// The Real parameters in table order.
-        pub const REAL_PARAMETERS: &[RealParameter] = &[
-            $(RealParameter { vr: $vr, name: $name, unit: $unit, min: $min, description: $desc },)*
-        ];
-        impl Parameters {
-            /// The Real parameter behind `vr`.
-            pub fn real(&self, vr: u32) -> Option<f64> {
-                match vr { $($vr => Some(self.$field),)* _ => None }
-            }
-            /// The Real parameter behind `vr`, mutable.
-            pub fn real_mut(&mut self, vr: u32) -> Option<&mut f64> {
-                match vr { $($vr => Some(&mut self.$field),)* _ => None }
-            }
-        }
-    };
-}
-
-real_parameters! {
+fmi2_export::real_parameters! {
+    Parameters;
     span_length = 20, "span_length", "m", Some(0.0), "Girder length of one span, end to end (default 32.6 m, seed 001 §3.1)";
     bearing_spacing = 21, "bearing_spacing", "m", Some(0.0), "Distance between the bearing lines of a span = calculated span L (default 31.5 m); the girder overhangs (span_length - bearing_spacing)/2 at each end";
     joint_gap = 22, "joint_gap", "m", Some(0.0), "Gap between the girder ends of adjacent spans (default 0.2 m); a load in the gap sees the nearer girder end";
@@ -201,12 +169,7 @@ pub fn model_info() -> ModelInfo {
         Variable::parameter("dof_map", vr::DOF_MAP, Value::String(p.dof_map.clone()), "DOF map CSV of the deck's track-line nodes (header span,x,v,w,rx,ry,rz; 1-based rows of M and K, 0 = fixed)"),
     ];
     for r in REAL_PARAMETERS {
-        let start = p.real(r.vr).unwrap_or(0.0);
-        v.push(
-            Variable::parameter(r.name, r.vr, Value::Real(start), r.description)
-                .with_unit(r.unit)
-                .with_range(r.min, None),
-        );
+        v.push(r.variable(p.real(r.vr).unwrap_or(0.0)));
     }
     let inputs = [
         (

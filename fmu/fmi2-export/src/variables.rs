@@ -259,3 +259,49 @@ pub struct ModelInfo {
     /// All variables, in the order they appear in the XML.
     pub variables: Vec<Variable>,
 }
+
+/// One Real parameter of a unit's table, declared once with [`real_parameters!`](crate::real_parameters).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RealParameter {
+    /// Value reference.
+    pub vr: ValueReference,
+    /// Variable name.
+    pub name: &'static str,
+    /// Unit.
+    pub unit: &'static str,
+    /// Smallest value the table advertises.
+    pub min: Option<f64>,
+    /// What it means.
+    pub description: &'static str,
+}
+
+impl RealParameter {
+    /// The table's variable for this parameter with its start value.
+    pub fn variable(&self, start: f64) -> Variable {
+        Variable::parameter(self.name, self.vr, Value::Real(start), self.description)
+            .with_unit(self.unit)
+            .with_range(self.min, None)
+    }
+}
+
+/// Declare a unit's Real parameters once: `REAL_PARAMETERS` (the table rows) and the accessors
+/// `real(vr)` / `real_mut(vr)` on the parameter struct, field by field.
+#[macro_export]
+macro_rules! real_parameters {
+    ($params:ty; $($field:ident = $vr:expr, $name:expr, $unit:expr, $min:expr, $desc:expr;)*) => {
+        /// The Real parameters in table order.
+        pub const REAL_PARAMETERS: &[$crate::variables::RealParameter] = &[
+            $($crate::variables::RealParameter { vr: $vr, name: $name, unit: $unit, min: $min, description: $desc },)*
+        ];
+        impl $params {
+            /// The Real parameter behind `vr`.
+            pub fn real(&self, vr: u32) -> Option<f64> {
+                match vr { $($vr => Some(self.$field),)* _ => None }
+            }
+            /// The Real parameter behind `vr`, mutable.
+            pub fn real_mut(&mut self, vr: u32) -> Option<&mut f64> {
+                match vr { $($vr => Some(&mut self.$field),)* _ => None }
+            }
+        }
+    };
+}

@@ -49,40 +49,8 @@ pub mod vr {
     pub const STEPS: u32 = 3902;
 }
 
-/// A Real parameter: value reference, name, unit, lower bound, description.
-pub struct RealParameter {
-    /// Value reference.
-    pub vr: u32,
-    /// Variable name.
-    pub name: &'static str,
-    /// Unit.
-    pub unit: &'static str,
-    /// Smallest value the table advertises.
-    pub min: Option<f64>,
-    /// Description.
-    pub description: &'static str,
-}
-
-macro_rules! real_parameters {
-    ($($field:ident = $vr:expr, $name:expr, $unit:expr, $min:expr, $desc:expr;)*) => {
-        /// The Real parameters in table order.
-        pub const REAL_PARAMETERS: &[RealParameter] = &[
-            $(RealParameter { vr: $vr, name: $name, unit: $unit, min: $min, description: $desc },)*
-        ];
-        impl Parameters {
-            /// The Real parameter behind `vr`.
-            pub fn real(&self, vr: u32) -> Option<f64> {
-                match vr { $($vr => Some(self.$field),)* _ => None }
-            }
-            /// The Real parameter behind `vr`, mutable.
-            pub fn real_mut(&mut self, vr: u32) -> Option<&mut f64> {
-                match vr { $($vr => Some(&mut self.$field),)* _ => None }
-            }
-        }
-    };
-}
-
-real_parameters! {
+fmi2_export::real_parameters! {
+    Parameters;
     speed = 20, "speed", "m/s", Some(0.0), "Constant train speed V (default 200 km/h, at most 200 m/s); passed on as train.speed";
     x0 = 21, "x0", "m", None, "Position of the leading wheelset at t = 0 (x = 0 at the first abutment's bearing line)";
     wind_speed = 22, "wind_speed", "m/s", Some(0.0), "Mean crosswind U perpendicular to the track, blowing towards +y (at most 100 m/s); 0 = no wind";
@@ -145,12 +113,7 @@ pub fn model_info() -> ModelInfo {
         Variable::parameter("buffeting", vr::BUFFETING, Value::Boolean(p.buffeting), "Add buffeting (seed eq. 6) from the shared fluctuating wind field to the steady wind (when wind_speed > 0)"),
     ];
     for r in REAL_PARAMETERS {
-        let start = p.real(r.vr).unwrap_or(0.0);
-        v.push(
-            Variable::parameter(r.name, r.vr, Value::Real(start), r.description)
-                .with_unit(r.unit)
-                .with_range(r.min, None),
-        );
+        v.push(r.variable(p.real(r.vr).unwrap_or(0.0)));
     }
     for (c, (name, unit, d)) in TRACK_IN.iter().enumerate() {
         for k in 1..=MAX_WHEELSETS {
