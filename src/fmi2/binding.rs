@@ -2,64 +2,28 @@
 //! with libloading.
 #![allow(non_camel_case_types, non_snake_case)]
 
-use std::ffi::{c_char, c_int, c_uint, c_void};
+use std::ffi::c_char;
 use std::path::{Path, PathBuf};
 
 use libloading::Library;
 
 use super::import_error::ImportError;
 
-/// `fmi2Component`.
-pub type fmi2Component = *mut c_void;
-/// `fmi2ComponentEnvironment`.
-pub type fmi2ComponentEnvironment = *mut c_void;
-/// `fmi2FMUstate`.
-pub type fmi2FMUstate = *mut c_void;
-/// `fmi2ValueReference`.
-pub type fmi2ValueReference = c_uint;
-/// `fmi2Real`.
-pub type fmi2Real = f64;
-/// `fmi2Integer`.
-pub type fmi2Integer = c_int;
-/// `fmi2Boolean`.
-pub type fmi2Boolean = c_int;
-/// `fmi2String`.
-pub type fmi2String = *const c_char;
-/// `fmi2Byte`.
-pub type fmi2Byte = c_char;
-/// `fmi2Status`.
-pub type fmi2Status = c_int;
-/// `fmi2Type`.
-pub type fmi2Type = c_int;
-/// `fmi2StatusKind`.
-pub type fmi2StatusKind = c_int;
+pub use fmi2_export::types::{
+    fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2ComponentEnvironment, fmi2FMUstate,
+    fmi2Integer, fmi2Real, fmi2Status, fmi2StatusKind, fmi2String, fmi2Type, fmi2ValueReference,
+};
 
 /// `fmi2CoSimulation`.
-pub const FMI2_CO_SIMULATION: fmi2Type = 1;
+pub const FMI2_CO_SIMULATION: fmi2Type = fmi2_export::types::fmi2CoSimulation;
 /// `fmi2True`.
-pub const FMI2_TRUE: fmi2Boolean = 1;
+pub const FMI2_TRUE: fmi2Boolean = fmi2_export::types::fmi2True;
 /// `fmi2False`.
-pub const FMI2_FALSE: fmi2Boolean = 0;
+pub const FMI2_FALSE: fmi2Boolean = fmi2_export::types::fmi2False;
 
-/// The variadic logger as the FMU sees it.
+/// The variadic logger as the FMU sees it (the function itself, not the nullable field type).
 pub type fmi2CallbackLogger =
     unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...);
-
-/// `fmi2CallbackFunctions`.
-#[repr(C)]
-#[derive(Clone, Copy, Debug)]
-pub struct fmi2CallbackFunctions {
-    /// Message sink.
-    pub logger: Option<fmi2CallbackLogger>,
-    /// `calloc`.
-    pub allocateMemory: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
-    /// `free`.
-    pub freeMemory: Option<unsafe extern "C" fn(*mut c_void)>,
-    /// Asynchronous step completion (unused: we never ask for asynchronous steps).
-    pub stepFinished: Option<unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2Status)>,
-    /// Passed back to the logger.
-    pub componentEnvironment: fmi2ComponentEnvironment,
-}
 
 type GetTypesPlatform = unsafe extern "C" fn() -> *const c_char;
 type SetDebugLogging =
