@@ -201,38 +201,35 @@ pub fn model_info() -> ModelInfo {
             ));
         }
     }
+    // Normal displacement and velocity: per side at every test point, then at the measuring points.
+    const RESPONSE: [(&str, u32, u32, &str, &str); 2] = [
+        ("w", vr::W, vr::MP_W, "m", "displacement"),
+        ("v", vr::V, vr::MP_V, "m/s", "velocity"),
+    ];
     for (si, side) in SIDES.iter().enumerate() {
-        for k in 1..=MAX_POINTS {
-            v.push(Variable::output(
-                format!("{side}.w[{k}]"),
-                vr::W + 200 * si as u32 + k as u32,
-                "m",
-                format!("Normal displacement of test point {k} of the {side} part, positive outward"),
-            ));
-        }
-        for k in 1..=MAX_POINTS {
-            v.push(Variable::output(
-                format!("{side}.v[{k}]"),
-                vr::V + 200 * si as u32 + k as u32,
-                "m/s",
-                format!("Normal velocity of test point {k} of the {side} part, positive outward"),
-            ));
+        for (q, base, _, unit, what) in RESPONSE {
+            for k in 1..=MAX_POINTS {
+                v.push(Variable::output(
+                    format!("{side}.{q}[{k}]"),
+                    base + 200 * si as u32 + k as u32,
+                    unit,
+                    format!("Normal {what} of test point {k} of the {side} part, positive outward"),
+                ));
+            }
         }
     }
-    for j in 1..=MEASURING_POINTS {
-        let side = SIDES[(j - 1) / 6];
-        v.push(Variable::output(format!("mp[{j}].w"), vr::MP_W + j as u32, "m", format!("Normal displacement at measuring point {j} (seed 000 Fig. 13, {side} part), positive outward")));
-    }
-    for j in 1..=MEASURING_POINTS {
-        let side = SIDES[(j - 1) / 6];
-        v.push(Variable::output(
-            format!("mp[{j}].v"),
-            vr::MP_V + j as u32,
-            "m/s",
-            format!(
-                "Normal velocity at measuring point {j} (seed 000 Fig. 13, {side} part), positive outward"
-            ),
-        ));
+    for (q, _, base, unit, what) in RESPONSE {
+        for j in 1..=MEASURING_POINTS {
+            let side = SIDES[(j - 1) / 6];
+            v.push(Variable::output(
+                format!("mp[{j}].{q}"),
+                base + j as u32,
+                unit,
+                format!(
+                    "Normal {what} at measuring point {j} (seed 000 Fig. 13, {side} part), positive outward"
+                ),
+            ));
+        }
     }
     for (si, side) in SIDES.iter().enumerate() {
         for i in 1..=MAX_MODES {
