@@ -43,12 +43,21 @@ fn wait_for_rows(csv: &Path, extra: Duration) {
     std::thread::sleep(extra);
 }
 
-/// Every line ends with a newline and has the header's column count of numbers; times increase.
-/// Returns (rows, last time).
+/// Every newline-terminated line has the header's column count of numbers and times increase; an
+/// unterminated tail (Linux may cut a multi-page write(2) when SIGKILL arrives) is a strict prefix of a
+/// row, which readers skip (`railcosim::report::table::ResultTable` does). Returns (rows, last time).
 fn check_complete_rows(csv: &Path) -> (usize, f64) {
     let text = std::fs::read_to_string(csv).unwrap();
-    assert!(text.ends_with('\n'), "torn last line: {:?}", text.lines().last());
-    let mut reader = csv::ReaderBuilder::new().flexible(true).from_path(csv).unwrap();
+    let complete = &text[..text.rfind('\n').map_or(0, |i| i + 1)];
+    let tail = &text[complete.len()..];
+    let columns_in_header = text.lines().next().unwrap().split(',').count();
+    assert!(
+        tail.split(',').count() <= columns_in_header,
+        "the unterminated tail is longer than a row: {tail:?}"
+    );
+    let mut reader = csv::ReaderBuilder::new()
+        .flexible(true)
+        .from_reader(complete.as_bytes());
     let columns = reader.headers().unwrap().len();
     assert!(
         columns > 10,

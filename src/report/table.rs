@@ -48,10 +48,12 @@ impl ResultTable {
             file: file.clone(),
             message,
         };
+        let text = std::fs::read_to_string(path).map_err(|e| err(e.to_string()))?;
+        // A run killed mid-write may leave an unterminated last row: read the complete rows only.
+        let complete = &text[..text.rfind('\n').map_or(text.len(), |i| i + 1)];
         let mut rdr = csv::ReaderBuilder::new()
             .trim(csv::Trim::All)
-            .from_path(path)
-            .map_err(|e| err(e.to_string()))?;
+            .from_reader(complete.as_bytes());
         let header = rdr.headers().map_err(|e| err(e.to_string()))?.clone();
         if header.get(0).map(|h| split_header(h).0) != Some("time".into()) {
             return Err(err("the first column must be 'time'".into()));
@@ -123,5 +125,9 @@ mod tests {
         assert!((rms(&s.values) - (1.25f64).sqrt()).abs() < 1e-15);
         std::fs::write(&p, "time,a\n0,x\n").unwrap();
         assert!(ResultTable::read(&p).unwrap_err().to_string().contains("line 2"));
+        // An unterminated last row (a killed run) is skipped.
+        std::fs::write(&p, "time,a,b\n0,1,2\n0.1,3").unwrap();
+        let t = ResultTable::read(&p).unwrap();
+        assert_eq!(t.time, [0.0]);
     }
 }
