@@ -7,6 +7,7 @@ pub mod structure;
 pub mod variables;
 
 use fmi2_export::unit::no_variable;
+use fmi2_export::variables::array_index as indexed;
 use fmi2_export::{Environment, Log, ModelInfo, Unit, UnitError, UnitResult, ValueReference};
 use serde::{Deserialize, Serialize};
 
@@ -23,11 +24,6 @@ pub struct Bridge {
     /// Outputs at the current time.
     pub outputs: Outputs,
     model: Option<Box<Model>>,
-}
-
-/// 0-based index if `vr` lies in `base + 1 … base + count`.
-fn indexed(vr: ValueReference, base: u32, count: usize) -> Option<usize> {
-    (vr > base && vr <= base + count as u32).then(|| (vr - base - 1) as usize)
 }
 
 impl Bridge {

@@ -305,3 +305,8 @@ macro_rules! real_parameters {
         }
     };
 }
+
+/// The 0-based element of an array variable `name[1…count]` numbered `base + 1 … base + count`.
+pub fn array_index(vr: ValueReference, base: ValueReference, count: usize) -> Option<usize> {
+    (vr > base && vr <= base + count as u32).then(|| (vr - base - 1) as usize)
+}

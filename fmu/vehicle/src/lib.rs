@@ -10,6 +10,7 @@ pub mod model;
 pub mod variables;
 
 use fmi2_export::unit::no_variable;
+use fmi2_export::variables::array_index as indexed;
 use fmi2_export::{Environment, Log, ModelInfo, Unit, UnitError, UnitResult, ValueReference};
 use serde::{Deserialize, Serialize};
 
@@ -24,11 +25,6 @@ pub struct Vehicle {
     /// Inputs as last set.
     pub inputs: Inputs,
     model: Option<Box<Model>>,
-}
-
-/// 0-based index if `vr` lies in `base + 1 … base + count`.
-fn indexed(vr: ValueReference, base: u32, count: usize) -> Option<usize> {
-    (vr > base && vr <= base + count as u32).then(|| (vr - base - 1) as usize)
 }
 
 impl Vehicle {

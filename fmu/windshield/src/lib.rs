@@ -9,6 +9,7 @@ pub mod pressure;
 pub mod variables;
 
 use fmi2_export::unit::no_variable;
+use fmi2_export::variables::array_index;
 use fmi2_export::{Environment, Log, ModelInfo, Unit, UnitError, UnitResult, ValueReference};
 use serde::{Deserialize, Serialize};
 
@@ -40,10 +41,7 @@ impl Default for Windshield {
 
 /// (side, 1-based index) if `vr` lies in `base + 100·stride·side + 1 … + count`.
 fn indexed(vr: ValueReference, base: u32, stride: u32, count: usize) -> Option<(usize, usize)> {
-    (0..2u32).find_map(|side| {
-        let first = base + stride * side + 1;
-        (vr >= first && vr < first + count as u32).then(|| (side as usize, (vr - first) as usize))
-    })
+    (0..2u32).find_map(|side| array_index(vr, base + stride * side, count).map(|k| (side as usize, k)))
 }
 
 fn read_only(vr: ValueReference) -> UnitError {
