@@ -10,7 +10,7 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use railcosim::algorithm::{
     run_cancellable as run_system, Algorithm, GaussSeidel, Iterative, IterativeOptions, Jacobi,
-    NonConvergence, RunSettings,
+    NonConvergence, OnFault, RunSettings,
 };
 use railcosim::fmi2::Fmu;
 use railcosim::record::Recorder;
@@ -167,6 +167,8 @@ pub fn run(args: &RunArgs) -> Result<(), String> {
         step,
         tolerance: None,
         logging: args.fmu_logging,
+        isolate: false,
+        on_fault: OnFault::Stop,
     };
     let names: Vec<String> = system.components.iter().map(|c| c.name.clone()).collect();
     let order: Vec<&str> = args.order.iter().map(String::as_str).collect();

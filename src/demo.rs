@@ -7,7 +7,7 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use crate::algorithm::{run, Jacobi, RunSettings};
+use crate::algorithm::{run, Jacobi, OnFault, RunSettings};
 use crate::package::{package_units, PackageOptions};
 use crate::record::Recorder;
 use crate::report::plot::{lines, Line};
@@ -102,6 +102,8 @@ pub fn windshield_seed(options: &DemoOptions) -> Result<DemoReport, String> {
         step: options.step,
         tolerance: None,
         logging: false,
+        isolate: false,
+        on_fault: OnFault::Stop,
     };
     let started = Instant::now();
     run(

@@ -13,7 +13,8 @@ mod common;
 use std::f64::consts::PI;
 
 use railcosim::algorithm::{
-    run, Algorithm, GaussSeidel, Iterative, IterativeOptions, Jacobi, NonConvergence, RunError, RunSettings,
+    run, Algorithm, GaussSeidel, Iterative, IterativeOptions, Jacobi, NonConvergence, OnFault, RunError,
+    RunSettings,
 };
 use railcosim::record::Table;
 use railcosim::system::System;
@@ -59,6 +60,8 @@ fn simulate(system: &System, algorithm: &mut dyn Algorithm, stop: f64, h: f64) -
         step: h,
         tolerance: None,
         logging: false,
+        isolate: false,
+        on_fault: OnFault::Stop,
     };
     run(&resolved, algorithm, &settings, &mut table, &mut |_, _| {})?;
     Ok(table)

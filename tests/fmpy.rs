@@ -4,7 +4,7 @@
 
 mod common;
 
-use railcosim::algorithm::{run, Jacobi, RunSettings};
+use railcosim::algorithm::{run, Jacobi, OnFault, RunSettings};
 use railcosim::record::Table;
 use railcosim::system::System;
 
@@ -72,6 +72,8 @@ fn the_windshield_alone_reproduces_fmpy_simulate_fmu() {
         step,
         tolerance: None,
         logging: false,
+        isolate: false,
+        on_fault: OnFault::Stop,
     };
     run(
         &resolved,
@@ -199,6 +201,8 @@ fn an_ssp_written_by_the_master_runs_in_fmpy_like_our_jacobi() {
         step,
         tolerance: None,
         logging: false,
+        isolate: false,
+        on_fault: OnFault::Stop,
     };
     run(
         &back_resolve(&ssp),

@@ -98,6 +98,20 @@ pub struct RunSettings {
     pub tolerance: Option<f64>,
     /// Turn on the units' debug logging.
     pub logging: bool,
+    /// Run every unit in a child process of its own, so a unit that crashes cannot take the master down.
+    pub isolate: bool,
+    /// What a numerical fault (a non-finite value, a diverging iteration) does.
+    pub on_fault: OnFault,
+}
+
+/// What the master does when it detects a numerical fault.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum OnFault {
+    /// Stop the run with an error naming the time, the unit and the cause.
+    #[default]
+    Stop,
+    /// Report the fault (time, unit, cause) as a warning and go on.
+    Continue,
 }
 
 impl RunSettings {
