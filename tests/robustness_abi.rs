@@ -1691,8 +1691,8 @@ fn leak_cycles_child() {
     for _ in 0..cycles {
         cycle(&u, &b, CYCLE_STEPS);
     }
-    // Kept loaded: unloading drops the library's per-process description cache on the floor
-    // (counted separately, see docs/robustness.md), and valgrind could not name the frames.
+    // Both ways are checked: kept loaded (valgrind can name the frames of a leak) and unloaded
+    // (nothing may be kept per process: an importer may load and unload the library repeatedly).
     if std::env::var_os("RAILCOSIM_LEAK_UNLOAD").is_some() {
         drop(b);
     } else {
@@ -1767,10 +1767,7 @@ fn no_definitely_lost_bytes_under_valgrind() {
                     let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
                     let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
                     let r = match (out.status.code(), definitely_lost(&stderr)) {
-                        // With dlclose the known per-load loss makes valgrind exit 3; bounded below.
-                        (Some(0), Some(lost)) | (Some(3), Some(lost))
-                            if stdout.contains("1 passed") && (unload || lost == 0) =>
-                        {
+                        (Some(0), Some(lost)) | (Some(3), Some(lost)) if stdout.contains("1 passed") => {
                             Ok((lost, began.elapsed().as_secs_f64()))
                         }
                         (code, lost) => Err(format!(
@@ -1798,20 +1795,17 @@ fn no_definitely_lost_bytes_under_valgrind() {
     }
     for (id, unload, _, r) in &results {
         let lost = r.as_ref().map(|(l, _)| *l).unwrap_or(u64::MAX);
-        if *unload {
-            // Known: the per-process description cache of the export glue (a `static`) is not freed
-            // when the library is unloaded — once per load, independent of the number of instances.
-            assert!(lost <= UNLOAD_BOUND, "{id}: {lost} bytes lost per library load");
+        let mode = if *unload {
+            "then dlclose"
         } else {
-            assert_eq!(lost, 0, "{id}: definitely lost bytes over instance cycles");
-        }
+            "library kept loaded"
+        };
+        assert_eq!(lost, 0, "{id} ({mode}): definitely lost bytes");
     }
 }
 
 /// Cycles of the run that unloads the library at the end.
-const UNLOAD_CYCLES: usize = 1;
-/// Bound on what one dlclose loses (the description cache: 49 KB to 350 KB for our units).
-const UNLOAD_BOUND: u64 = 1 << 20;
+const UNLOAD_CYCLES: usize = 4;
 
 fn vm_rss_kib() -> u64 {
     let status = std::fs::read_to_string("/proc/self/status").unwrap();

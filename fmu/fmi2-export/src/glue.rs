@@ -21,9 +21,7 @@
 use std::any::{Any, TypeId};
 use std::collections::HashMap;
 use std::ffi::{c_char, CStr, CString};
-use std::marker::PhantomData;
 use std::panic::{catch_unwind, AssertUnwindSafe};
-use std::sync::OnceLock;
 
 use serde::{Deserialize, Serialize};
 
@@ -40,35 +38,8 @@ const INSTANCE_MAGIC: u64 = 0x7261_696c_2d66_6d75; // "rail-fmu"
 const SNAPSHOT_MAGIC: u64 = 0x7261_696c_2d73_6e70; // "rail-snp"
 const SERIAL_MAGIC: u64 = 0x7261_696c_7374_0001; // "railst" + format version 1
 
-/// The validated, prepared description of a unit type, computed once per process.
-pub struct ModelCache<U> {
-    cell: OnceLock<Result<Model, String>>,
-    _unit: PhantomData<fn() -> U>,
-}
-
-impl<U: Unit> ModelCache<U> {
-    /// An empty cache, for a `static` (one per exported unit type).
-    pub const fn new() -> Self {
-        Self {
-            cell: OnceLock::new(),
-            _unit: PhantomData,
-        }
-    }
-
-    fn get(&'static self) -> Result<&'static Model, String> {
-        self.cell
-            .get_or_init(|| Model::new(U::model_info()))
-            .as_ref()
-            .map_err(|e| format!("invalid model description: {e}"))
-    }
-}
-
-impl<U: Unit> Default for ModelCache<U> {
-    fn default() -> Self {
-        Self::new()
-    }
-}
-
+/// The validated, prepared description of a unit type. Each instance builds and owns its own, so
+/// nothing is kept per process and unloading the library frees everything.
 struct Model {
     info: ModelInfo,
     guid: String,
@@ -256,7 +227,7 @@ impl GlueState {
 #[repr(C)]
 struct Instance<U> {
     magic: u64,
-    model: &'static Model,
+    model: Model,
     log: Logger,
     /// Instance name and resource folder; the experiment fields live in `glue`.
     env: Environment,
@@ -299,7 +270,7 @@ fn assert_instances_are_send<U: Unit>() {
 struct SnapshotHeader {
     magic: u64,
     type_id: TypeId,
-    guid: &'static str,
+    guid: String,
 }
 
 /// An FMU state: the unit's clone and the glue state, tagged so foreign pointers are refused.
@@ -476,7 +447,6 @@ pub fn fmi2_get_version() -> *const c_char {
 /// `fmi2Instantiate`: a new instance of `U`, or NULL (with a logged reason).
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn fmi2_instantiate<U: Unit>(
-    cache: &'static ModelCache<U>,
     instance_name: fmi2String,
     fmu_type: fmi2Type,
     fmu_guid: fmi2String,
@@ -501,7 +471,6 @@ pub unsafe fn fmi2_instantiate<U: Unit>(
     let early = Logger::new(callbacks, name.clone(), &standard, logging_on != 0);
     let result = catch_unwind(AssertUnwindSafe(|| {
         instantiate::<U>(
-            cache,
             name,
             fmu_type,
             fmu_guid,
@@ -520,7 +489,6 @@ pub unsafe fn fmi2_instantiate<U: Unit>(
 }
 
 unsafe fn instantiate<U: Unit>(
-    cache: &'static ModelCache<U>,
     name: CString,
     fmu_type: fmi2Type,
     fmu_guid: fmi2String,
@@ -528,7 +496,7 @@ unsafe fn instantiate<U: Unit>(
     callbacks: fmi2CallbackFunctions,
     logging_on: bool,
 ) -> Result<fmi2Component, String> {
-    let model = cache.get()?;
+    let model = Model::new(U::model_info()).map_err(|e| format!("invalid model description: {e}"))?;
     if fmu_type != fmi2CoSimulation {
         return Err(format!(
             "fmuType {fmu_type} is not fmi2CoSimulation ({fmi2CoSimulation}); this FMU supports co-simulation only"
@@ -553,7 +521,7 @@ unsafe fn instantiate<U: Unit>(
         ..Environment::default()
     };
     log.trace(|| format!("fmi2Instantiate: {} ({})", model.info.model_name, model.guid));
-    let unit = fresh_unit::<U>(model, &env, &log)?;
+    let unit = fresh_unit::<U>(&model, &env, &log)?;
     let inst = Box::new(Instance {
         magic: INSTANCE_MAGIC,
         model,
@@ -701,7 +669,7 @@ pub unsafe fn fmi2_reset<U: Unit>(c: fmi2Component) -> fmi2Status {
             resource_dir: inst.env.resource_dir.clone(),
             ..Environment::default()
         };
-        inst.unit = fresh_unit::<U>(inst.model, &env, &inst.log)?;
+        inst.unit = fresh_unit::<U>(&inst.model, &env, &inst.log)?;
         inst.glue = GlueState::fresh();
         inst.strings.clear();
         Ok(fmi2OK)
@@ -966,14 +934,14 @@ pub unsafe fn fmi2_get_fmu_state<U: Unit>(c: fmi2Component, state: *mut fmi2FMUs
                 header: SnapshotHeader {
                     magic: SNAPSHOT_MAGIC,
                     type_id: TypeId::of::<U>(),
-                    guid: inst.model.guid.as_str(),
+                    guid: inst.model.guid.clone(),
                 },
                 glue,
                 unit,
             });
             *state = Box::into_raw(snap).cast();
         } else {
-            let snap = snapshot_ref::<U>(inst.model, *state)?;
+            let snap = snapshot_ref::<U>(&inst.model, *state)?;
             snap.glue = glue;
             snap.unit = unit;
         }
@@ -985,7 +953,7 @@ pub unsafe fn fmi2_get_fmu_state<U: Unit>(c: fmi2Component, state: *mut fmi2FMUs
 pub unsafe fn fmi2_set_fmu_state<U: Unit>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
     guarded::<U>(c, "fmi2SetFMUstate", |inst| {
         inst.require(ANY_PHASE)?;
-        let snap = snapshot_ref::<U>(inst.model, state)?;
+        let snap = snapshot_ref::<U>(&inst.model, state)?;
         inst.unit = snap.unit.clone();
         inst.glue = snap.glue.clone();
         Ok(fmi2OK)
@@ -998,7 +966,7 @@ pub unsafe fn fmi2_free_fmu_state<U: Unit>(c: fmi2Component, state: *mut fmi2FMU
         if state.is_null() || (*state).is_null() {
             return Ok(fmi2OK);
         }
-        let snap = snapshot_ref::<U>(inst.model, *state)?;
+        let snap = snapshot_ref::<U>(&inst.model, *state)?;
         snap.header.magic = 0;
         drop(Box::from_raw(snap as *mut Snapshot<U>));
         *state = std::ptr::null_mut();
@@ -1007,11 +975,11 @@ pub unsafe fn fmi2_free_fmu_state<U: Unit>(c: fmi2Component, state: *mut fmi2FMU
 }
 
 fn serialize<U: Unit>(snap: &Snapshot<U>) -> Result<Vec<u8>, String> {
-    postcard::to_stdvec(&(SERIAL_MAGIC, snap.header.guid, &snap.glue, &snap.unit))
+    postcard::to_stdvec(&(SERIAL_MAGIC, &snap.header.guid, &snap.glue, &snap.unit))
         .map_err(|e| format!("serializing the FMU state failed: {e}"))
 }
 
-fn deserialize<U: Unit>(model: &'static Model, bytes: &[u8]) -> Result<Snapshot<U>, String> {
+fn deserialize<U: Unit>(model: &Model, bytes: &[u8]) -> Result<Snapshot<U>, String> {
     let ((magic, guid), _): ((u64, String), _) =
         postcard::take_from_bytes(bytes).map_err(|e| format!("not a serialized FMU state: {e}"))?;
     if magic != SERIAL_MAGIC {
@@ -1042,7 +1010,7 @@ fn deserialize<U: Unit>(model: &'static Model, bytes: &[u8]) -> Result<Snapshot<
         header: SnapshotHeader {
             magic: SNAPSHOT_MAGIC,
             type_id: TypeId::of::<U>(),
-            guid: model.guid.as_str(),
+            guid: model.guid.clone(),
         },
         glue,
         unit,
@@ -1059,7 +1027,7 @@ pub unsafe fn fmi2_serialized_fmu_state_size<U: Unit>(
         if size.is_null() {
             return Err("size is NULL".to_string());
         }
-        let snap = snapshot_ref::<U>(inst.model, state)?;
+        let snap = snapshot_ref::<U>(&inst.model, state)?;
         *size = serialize(snap)?.len();
         Ok(fmi2OK)
     })
@@ -1073,7 +1041,7 @@ pub unsafe fn fmi2_serialize_fmu_state<U: Unit>(
     size: usize,
 ) -> fmi2Status {
     guarded::<U>(c, "fmi2SerializeFMUstate", |inst| {
-        let snap = snapshot_ref::<U>(inst.model, state)?;
+        let snap = snapshot_ref::<U>(&inst.model, state)?;
         let bytes = serialize(snap)?;
         if size < bytes.len() {
             return Err(format!(
@@ -1101,7 +1069,7 @@ pub unsafe fn fmi2_de_serialize_fmu_state<U: Unit>(
             return Err("the FMUstate pointer is NULL".to_string());
         }
         let bytes = slice(serialized_state.cast::<u8>(), size, "serializedState")?;
-        let snap = deserialize::<U>(inst.model, bytes)?;
+        let snap = deserialize::<U>(&inst.model, bytes)?;
         *state = Box::into_raw(Box::new(snap)).cast();
         Ok(fmi2OK)
     })

@@ -327,9 +327,6 @@ impl Unit for Counter {
     }
 }
 
-static TOY: ModelCache<Toy> = ModelCache::new();
-static COUNTER: ModelCache<Counter> = ModelCache::new();
-
 // ---------------------------------------------------------------- test logger
 
 /// One logger call as received.
@@ -417,7 +414,6 @@ fn try_instantiate(
     let res = resources.map(cs);
     let c = unsafe {
         fmi2_instantiate::<Toy>(
-            &TOY,
             name.as_ptr(),
             fmu_type,
             guid.as_ptr(),
@@ -1035,18 +1031,7 @@ fn instantiate_refusals() {
     }
     // A NULL callbacks struct or GUID: NULL, no crash.
     let name = cs("x");
-    let c = unsafe {
-        fmi2_instantiate::<Toy>(
-            &TOY,
-            name.as_ptr(),
-            fmi2CoSimulation,
-            null(),
-            null(),
-            null(),
-            0,
-            0,
-        )
-    };
+    let c = unsafe { fmi2_instantiate::<Toy>(name.as_ptr(), fmi2CoSimulation, null(), null(), null(), 0, 0) };
     assert!(c.is_null());
 }
 
@@ -1240,16 +1225,7 @@ fn foreign_fmu_states_are_refused() {
         cs(&crate::description::guid(&Counter::model_info())),
     );
     let other = unsafe {
-        fmi2_instantiate::<Counter>(
-            &COUNTER,
-            name.as_ptr(),
-            fmi2CoSimulation,
-            guid.as_ptr(),
-            null(),
-            &cb,
-            0,
-            0,
-        )
+        fmi2_instantiate::<Counter>(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), null(), &cb, 0, 0)
     };
     assert!(!other.is_null());
     let mut foreign: fmi2FMUstate = null_mut();
@@ -1445,22 +1421,12 @@ fn invalid_model_is_refused_at_instantiation() {
             Err(no_variable("Real", r))
         }
     }
-    static BROKEN: ModelCache<Broken> = ModelCache::new();
     let sink = Sink::default();
     let cb = callbacks(&sink);
     let name = cs("b");
     let guid = cs("{x}");
     let c = unsafe {
-        fmi2_instantiate::<Broken>(
-            &BROKEN,
-            name.as_ptr(),
-            fmi2CoSimulation,
-            guid.as_ptr(),
-            null(),
-            &cb,
-            0,
-            0,
-        )
+        fmi2_instantiate::<Broken>(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), null(), &cb, 0, 0)
     };
     assert!(c.is_null());
     let logged = sink.0.lock().unwrap().clone();

@@ -28,8 +28,6 @@ macro_rules! export_fmu {
             use ::std::ffi::c_char;
             use $crate::glue::*;
 
-            static MODEL: ModelCache<$unit> = ModelCache::new();
-
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
                 fmi2_get_types_platform()
@@ -58,7 +56,6 @@ macro_rules! export_fmu {
                 logging_on: fmi2Boolean,
             ) -> fmi2Component {
                 fmi2_instantiate::<$unit>(
-                    &MODEL,
                     instance_name,
                     fmu_type,
                     fmu_guid,
