@@ -88,6 +88,13 @@ pub struct RunArgs {
     /// Set a start value before initialization: component.variable=value (repeatable).
     #[arg(long = "set", value_name = "COMPONENT.VARIABLE=VALUE")]
     pub set: Vec<String>,
+    /// Run every unit in a child process of its own: a unit that crashes (segfault, abort, exit) stops
+    /// the run with an error naming it, the call and the time, instead of taking the master down.
+    #[arg(long)]
+    pub isolate: bool,
+    /// With --isolate: kill a unit that takes longer than this to answer one call, s [default: no limit].
+    #[arg(long, value_name = "SECONDS", requires = "isolate")]
+    pub unit_timeout: Option<f64>,
     /// Turn on the units' debug logging and show their messages.
     #[arg(long)]
     pub fmu_logging: bool,
@@ -146,6 +153,13 @@ pub fn run(args: &RunArgs) -> Result<(), String> {
         ));
     }
     let resolved = system.resolve().map_err(|e| error_chain(&e))?;
+    if let Some(seconds) = args.unit_timeout {
+        let timeout = Duration::try_from_secs_f64(seconds)
+            .ok()
+            .filter(|t| !t.is_zero())
+            .ok_or_else(|| format!("--unit-timeout {seconds}: expected a positive number of seconds"))?;
+        railcosim::fmi2::isolate::set_call_timeout(Some(timeout));
+    }
     let start = args
         .start
         .or(system.experiment.start)
@@ -167,7 +181,7 @@ pub fn run(args: &RunArgs) -> Result<(), String> {
         step,
         tolerance: None,
         logging: args.fmu_logging,
-        isolate: false,
+        isolate: args.isolate,
         on_fault: OnFault::Stop,
     };
     let names: Vec<String> = system.components.iter().map(|c| c.name.clone()).collect();

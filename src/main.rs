@@ -64,6 +64,15 @@ enum Command {
         #[arg(long, value_name = "DIR")]
         library_dir: Option<PathBuf>,
     },
+    /// Host one unit for an isolated run (started by `run --isolate`; serves requests on stdin).
+    #[command(name = "unit-host", hide = true)]
+    UnitHost {
+        /// The unpacked unit's folder.
+        folder: PathBuf,
+        /// The master's maximum log level (0 off, 1 error, … 5 trace).
+        #[arg(long, default_value_t = 2)]
+        log_level: u8,
+    },
 }
 
 fn main() -> ExitCode {
@@ -93,6 +102,7 @@ fn run(cli: Cli) -> Result<(), String> {
     match cli.command {
         Command::Run(args) => cli::run(&args),
         Command::Info { unit } => cli::info(&unit),
+        Command::UnitHost { folder, log_level } => railcosim::fmi2::isolate::serve(&folder, log_level),
         Command::Demo { out, stop, step } => {
             let options = railcosim::demo::DemoOptions {
                 out,

@@ -200,12 +200,20 @@ pub struct Coupled {
 impl Coupled {
     /// Instantiates every component and prepares the connection tables.
     pub fn instantiate(resolved: &Resolved, logging: bool) -> Result<Coupled, RunError> {
+        Coupled::instantiate_with(resolved, logging, false)
+    }
+
+    /// [`Coupled::instantiate`]; with `isolate` every instance runs in a child process of its own
+    /// ([`crate::fmi2::isolate`]).
+    pub fn instantiate_with(resolved: &Resolved, logging: bool, isolate: bool) -> Result<Coupled, RunError> {
         let mut slots = Vec::new();
         for c in &resolved.components {
-            let instance = c
-                .fmu
-                .instantiate(&c.name, logging)
-                .map_err(|e| RunError::unit(f64::NAN, e))?;
+            let instance = if isolate {
+                c.fmu.instantiate_isolated(&c.name, logging)
+            } else {
+                c.fmu.instantiate(&c.name, logging)
+            }
+            .map_err(|e| RunError::unit(f64::NAN, e))?;
             slots.push(Slot {
                 instance,
                 observed: Ports::default(),

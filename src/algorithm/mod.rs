@@ -218,7 +218,7 @@ pub fn run_cancellable(
     cancel: &AtomicBool,
 ) -> Result<RunSummary, RunError> {
     let steps = settings.steps()?;
-    let mut coupled = Coupled::instantiate(resolved, settings.logging)?;
+    let mut coupled = Coupled::instantiate_with(resolved, settings.logging, settings.isolate)?;
     observer.attach(resolved, &mut coupled)?;
     let result = run_steps(
         resolved,

@@ -178,6 +178,19 @@ pub enum Fmi2Error {
         /// What is wrong.
         message: String,
     },
+    /// The unit's own process (with isolation) died, stopped answering or could not be started; the
+    /// instance makes no further calls.
+    #[error("unit \"{instance}\"{} {message}", pid.map_or(String::new(), |p| format!(" (process {p})")))]
+    Process {
+        /// The instance name.
+        instance: String,
+        /// The FMI function that was being called.
+        function: &'static str,
+        /// The process id, if the process was started.
+        pid: Option<u32>,
+        /// What happened, e.g. `died in fmi2DoStep: killed by signal 11 (SIGSEGV)`.
+        message: String,
+    },
 }
 
 impl Fmi2Error {

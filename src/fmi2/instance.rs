@@ -13,10 +13,11 @@ use super::callbacks::LogContext;
 use super::description::{BaseType, Causality, ModelDescription};
 use super::fmu::{file_uri, Fmu};
 use super::import_error::{Fmi2Error, Status};
+use super::isolate::Remote;
 use super::value::Value;
 
 /// The states of the FMI 2.0 co-simulation state machine (standard §4.2.4) the master can observe.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum State {
     /// After `fmi2Instantiate` or `fmi2Reset`.
     Instantiated,
@@ -34,7 +35,22 @@ pub enum State {
     Fatal,
 }
 
+/// The state an output read is refused in when inputs were set after the last step.
+pub(crate) const INPUTS_SET_STATE: &str =
+    "stepComplete with inputs set since the last step (outputs may be read only after fmi2DoStep)";
+
 impl State {
+    /// Every state.
+    pub(crate) const ALL: [State; 7] = [
+        State::Instantiated,
+        State::InitializationMode,
+        State::StepComplete,
+        State::StepFailed,
+        State::Terminated,
+        State::Error,
+        State::Fatal,
+    ];
+
     /// The state's name as in the standard.
     pub fn name(self) -> &'static str {
         match self {
@@ -51,15 +67,15 @@ impl State {
 
 /// A handle to an FMU state saved with [`Instance::save_state`] (valid for that instance only).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub struct StateId(usize);
+pub struct StateId(pub(crate) usize);
 
 struct Saved {
     pointer: fmi2FMUstate,
     state: State,
 }
 
-/// One instance of a unit.
-pub struct Instance {
+/// An instance of a unit loaded into this process.
+pub(crate) struct Local {
     name: String,
     component: fmi2Component,
     state: State,
@@ -78,20 +94,18 @@ pub struct Instance {
 
 // SAFETY: FMI 2.0 instances are independent and may be used from any thread, one call at a time;
 // `&mut self` on every call guarantees the latter. The log context is synchronised.
-unsafe impl Send for Instance {}
-
-impl std::fmt::Debug for Instance {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("Instance")
-            .field("name", &self.name)
-            .field("state", &self.state)
-            .finish_non_exhaustive()
-    }
-}
+unsafe impl Send for Local {}
 
 impl Fmu {
-    /// Instantiates the unit as co-simulation slave `name`; `logging` turns on the unit's debug logging.
+    /// Instantiates the unit in this process as co-simulation slave `name`; `logging` turns on the
+    /// unit's debug logging.
     pub fn instantiate(&self, name: &str, logging: bool) -> Result<Instance, Fmi2Error> {
+        self.instantiate_local(name, logging).map(|local| Instance {
+            backend: Backend::Local(local),
+        })
+    }
+
+    fn instantiate_local(&self, name: &str, logging: bool) -> Result<Local, Fmi2Error> {
         let argument = |message: String| Fmi2Error::Argument {
             instance: name.to_string(),
             function: "fmi2Instantiate",
@@ -139,7 +153,7 @@ impl Fmu {
             .filter(|v| v.causality == Causality::Output)
             .map(|v| (v.base_type(), v.value_reference))
             .collect();
-        Ok(Instance {
+        Ok(Local {
             name: name.to_string(),
             component,
             state: State::Instantiated,
@@ -157,20 +171,10 @@ impl Fmu {
     }
 }
 
-impl Instance {
-    /// The instance name.
-    pub fn name(&self) -> &str {
-        &self.name
-    }
-
+impl Local {
     /// The current FMI state.
     pub fn state(&self) -> State {
         self.state
-    }
-
-    /// The unit's description.
-    pub fn description(&self) -> &ModelDescription {
-        &self.description
     }
 
     fn allow(&self, function: &'static str, allowed: &[State]) -> Result<(), Fmi2Error> {
@@ -387,7 +391,7 @@ impl Instance {
             return Err(Fmi2Error::State {
                 instance: self.name.clone(),
                 function,
-                state: "stepComplete with inputs set since the last step (outputs may be read only after fmi2DoStep)",
+                state: INPUTS_SET_STATE,
             });
         }
         Ok(())
@@ -509,38 +513,6 @@ impl Instance {
         self.check(F, status).map(drop)
     }
 
-    /// Reads one variable by (type, value reference).
-    pub fn get(&mut self, base: BaseType, vr: u32) -> Result<Value, Fmi2Error> {
-        Ok(match base {
-            BaseType::Real => {
-                let mut v = [0.0];
-                self.get_real(&[vr], &mut v)?;
-                Value::Real(v[0])
-            }
-            BaseType::Integer => {
-                let mut v = [0];
-                self.get_integer(&[vr], &mut v)?;
-                Value::Integer(v[0])
-            }
-            BaseType::Boolean => {
-                let mut v = [false];
-                self.get_boolean(&[vr], &mut v)?;
-                Value::Boolean(v[0])
-            }
-            BaseType::String => Value::String(self.get_string(&[vr])?.into_iter().next().unwrap_or_default()),
-        })
-    }
-
-    /// Sets one variable by value reference; the value's type selects the function.
-    pub fn set(&mut self, vr: u32, value: &Value) -> Result<(), Fmi2Error> {
-        match value {
-            Value::Real(x) => self.set_real(&[vr], &[*x]),
-            Value::Integer(i) => self.set_integer(&[vr], &[*i]),
-            Value::Boolean(b) => self.set_boolean(&[vr], &[*b]),
-            Value::String(s) => self.set_string(&[vr], &[s.as_str()]),
-        }
-    }
-
     /// Whether the unit declares `canGetAndSetFMUstate`.
     pub fn can_save_state(&self) -> bool {
         self.description.co_simulation.can_get_and_set_fmu_state
@@ -635,7 +607,7 @@ impl Instance {
     }
 }
 
-impl Drop for Instance {
+impl Drop for Local {
     fn drop(&mut self) {
         if self.state == State::Fatal {
             // The standard allows no further call, not even fmi2FreeInstance.
@@ -655,5 +627,214 @@ impl Drop for Instance {
             // SAFETY: the component came from fmi2Instantiate and is freed once.
             unsafe { (self.binding.free_instance)(self.component) };
         }
+    }
+}
+
+/// One instance of a unit: loaded into this process, or (with [`Fmu::instantiate_isolated`]) running
+/// in a child process of its own. Both answer the same calls with the same results and messages.
+pub struct Instance {
+    backend: Backend,
+}
+
+enum Backend {
+    Local(Local),
+    Remote(Remote),
+}
+
+impl std::fmt::Debug for Instance {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Instance")
+            .field("name", &self.name())
+            .field("state", &self.state())
+            .field("isolated", &self.is_isolated())
+            .finish_non_exhaustive()
+    }
+}
+
+/// Calls the same method on whichever backend the instance has.
+macro_rules! dispatch {
+    ($self:ident, $backend:ident => $call:expr) => {
+        match &mut $self.backend {
+            Backend::Local($backend) => $call,
+            Backend::Remote($backend) => $call,
+        }
+    };
+}
+
+impl Instance {
+    pub(crate) fn remote(remote: Remote) -> Instance {
+        Instance {
+            backend: Backend::Remote(remote),
+        }
+    }
+
+    /// The instance name.
+    pub fn name(&self) -> &str {
+        match &self.backend {
+            Backend::Local(l) => &l.name,
+            Backend::Remote(r) => r.name(),
+        }
+    }
+
+    /// The current FMI state.
+    pub fn state(&self) -> State {
+        match &self.backend {
+            Backend::Local(l) => l.state(),
+            Backend::Remote(r) => r.state(),
+        }
+    }
+
+    /// The unit's description.
+    pub fn description(&self) -> &ModelDescription {
+        match &self.backend {
+            Backend::Local(l) => &l.description,
+            Backend::Remote(r) => r.description(),
+        }
+    }
+
+    /// Whether the unit runs in a child process of its own.
+    pub fn is_isolated(&self) -> bool {
+        matches!(self.backend, Backend::Remote(_))
+    }
+
+    /// The child process's id, if the unit is isolated.
+    pub fn process_id(&self) -> Option<u32> {
+        match &self.backend {
+            Backend::Local(_) => None,
+            Backend::Remote(r) => Some(r.pid()),
+        }
+    }
+
+    /// `fmi2SetDebugLogging` for all categories (`categories` empty) or the ones named.
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), Fmi2Error> {
+        dispatch!(self, b => b.set_debug_logging(on, categories))
+    }
+
+    /// `fmi2SetupExperiment`.
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Result<(), Fmi2Error> {
+        dispatch!(self, b => b.setup_experiment(tolerance, start_time, stop_time))
+    }
+
+    /// `fmi2EnterInitializationMode`.
+    pub fn enter_initialization_mode(&mut self) -> Result<(), Fmi2Error> {
+        dispatch!(self, b => b.enter_initialization_mode())
+    }
+
+    /// `fmi2ExitInitializationMode`.
+    pub fn exit_initialization_mode(&mut self) -> Result<(), Fmi2Error> {
+        dispatch!(self, b => b.exit_initialization_mode())
+    }
+
+    /// `fmi2DoStep` from `current_time` by `step_size`; `no_rollback` is
+    /// `noSetFMUStatePriorToCurrentPoint`.
+    pub fn do_step(&mut self, current_time: f64, step_size: f64, no_rollback: bool) -> Result<(), Fmi2Error> {
+        dispatch!(self, b => b.do_step(current_time, step_size, no_rollback))
+    }
+
+    /// `fmi2Terminate`.
+    pub fn terminate(&mut self) -> Result<(), Fmi2Error> {
+        dispatch!(self, b => b.terminate())
+    }
+
+    /// `fmi2Reset`: back to [`State::Instantiated`] with the start values.
+    pub fn reset(&mut self) -> Result<(), Fmi2Error> {
+        dispatch!(self, b => b.reset())
+    }
+
+    /// `fmi2GetReal` of the variables `vrs` into `values`.
+    pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Fmi2Error> {
+        dispatch!(self, b => b.get_real(vrs, values))
+    }
+
+    /// `fmi2GetInteger`.
+    pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Fmi2Error> {
+        dispatch!(self, b => b.get_integer(vrs, values))
+    }
+
+    /// `fmi2GetBoolean`.
+    pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<(), Fmi2Error> {
+        dispatch!(self, b => b.get_boolean(vrs, values))
+    }
+
+    /// `fmi2GetString` (copied out before the unit may reuse its buffer).
+    pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<String>, Fmi2Error> {
+        dispatch!(self, b => b.get_string(vrs))
+    }
+
+    /// `fmi2SetReal`.
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Fmi2Error> {
+        dispatch!(self, b => b.set_real(vrs, values))
+    }
+
+    /// `fmi2SetInteger`.
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Fmi2Error> {
+        dispatch!(self, b => b.set_integer(vrs, values))
+    }
+
+    /// `fmi2SetBoolean`.
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), Fmi2Error> {
+        dispatch!(self, b => b.set_boolean(vrs, values))
+    }
+
+    /// `fmi2SetString`.
+    pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<(), Fmi2Error> {
+        dispatch!(self, b => b.set_string(vrs, values))
+    }
+
+    /// Reads one variable by (type, value reference).
+    pub fn get(&mut self, base: BaseType, vr: u32) -> Result<Value, Fmi2Error> {
+        Ok(match base {
+            BaseType::Real => {
+                let mut v = [0.0];
+                self.get_real(&[vr], &mut v)?;
+                Value::Real(v[0])
+            }
+            BaseType::Integer => {
+                let mut v = [0];
+                self.get_integer(&[vr], &mut v)?;
+                Value::Integer(v[0])
+            }
+            BaseType::Boolean => {
+                let mut v = [false];
+                self.get_boolean(&[vr], &mut v)?;
+                Value::Boolean(v[0])
+            }
+            BaseType::String => Value::String(self.get_string(&[vr])?.into_iter().next().unwrap_or_default()),
+        })
+    }
+
+    /// Sets one variable by value reference; the value's type selects the function.
+    pub fn set(&mut self, vr: u32, value: &Value) -> Result<(), Fmi2Error> {
+        match value {
+            Value::Real(x) => self.set_real(&[vr], &[*x]),
+            Value::Integer(i) => self.set_integer(&[vr], &[*i]),
+            Value::Boolean(b) => self.set_boolean(&[vr], &[*b]),
+            Value::String(s) => self.set_string(&[vr], &[s.as_str()]),
+        }
+    }
+
+    /// Whether the unit declares `canGetAndSetFMUstate`.
+    pub fn can_save_state(&self) -> bool {
+        self.description().co_simulation.can_get_and_set_fmu_state
+    }
+
+    /// `fmi2GetFMUstate`: saves the unit's state, into the slot `reuse` if given (overwriting it).
+    pub fn save_state(&mut self, reuse: Option<StateId>) -> Result<StateId, Fmi2Error> {
+        dispatch!(self, b => b.save_state(reuse))
+    }
+
+    /// `fmi2SetFMUstate`: restores a saved state (and the FMI state it was saved in).
+    pub fn restore_state(&mut self, id: StateId) -> Result<(), Fmi2Error> {
+        dispatch!(self, b => b.restore_state(id))
+    }
+
+    /// `fmi2FreeFMUstate` of a saved state.
+    pub fn free_state(&mut self, id: StateId) -> Result<(), Fmi2Error> {
+        dispatch!(self, b => b.free_state(id))
     }
 }

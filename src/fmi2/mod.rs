@@ -1,6 +1,6 @@
 //! Importing FMI 2.0 co-simulation units: the archive ([`archive`]), the validated
 //! `modelDescription.xml` ([`ModelDescription`]), the bound binary ([`Binding`]) and safe instances
-//! ([`Instance`]).
+//! ([`Instance`]), in this process or, isolated, in a child process of its own ([`isolate`]).
 
 pub mod archive;
 pub mod binding;
@@ -10,6 +10,7 @@ mod error;
 mod fmu;
 mod import_error;
 mod instance;
+pub mod isolate;
 mod locate;
 mod read;
 mod validate;
