@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="bridge" guid="{3484a6ed-1c24-54be-9ac5-01b996dec07b}" description="Multi-span simply supported box-girder bridge on piers: 3-D Euler-Bernoulli beam FE, Rayleigh damping, Newmark-beta or mode superposition, moving wheelset loads and deck wind (seed 001)" version="0.1.0" generationTool="railcosim fmi2-export" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="bridge" guid="{3b82483c-4fec-5677-a95e-c160dd49fab9}" description="Multi-span simply supported box-girder bridge on piers: 3-D Euler-Bernoulli beam FE, Rayleigh damping, Newmark-beta or mode superposition, moving wheelset loads and deck wind (seed 001)" version="0.1.0" generationTool="railcosim fmi2-export" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="bridge" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -68,20 +68,20 @@
   <DefaultExperiment startTime="0.0" stopTime="13.0" tolerance="1e-6" stepSize="0.001"/>
   <ModelVariables>
     <!-- index 1 -->
-    <ScalarVariable name="n_spans" valueReference="1" description="Number of simply supported spans (at most 20)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="n_spans" valueReference="1" description="Number of simply supported spans" causality="parameter" variability="fixed" initial="exact">
       <Integer start="10" min="1" max="20"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="elements_per_span" valueReference="2" description="Euler-Bernoulli beam elements between the bearings of a span (plus one per overhang)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="8" min="2"/>
+      <Integer start="8" min="2" max="64"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="pier_elements" valueReference="3" description="Beam elements per pier" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="4" min="1"/>
+      <Integer start="4" min="1" max="32"/>
     </ScalarVariable>
     <!-- index 4 -->
-    <ScalarVariable name="n_modes" valueReference="4" description="0 = Newmark on the full FE system; n &gt; 0 = mode superposition of the first n modes of K phi = w^2 M phi" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0" min="0"/>
+    <ScalarVariable name="n_modes" valueReference="4" description="0 = Newmark on the full FE system; n &gt; 0 = mode superposition of the first n modes of K phi = w^2 M phi (dense eigensolver: models of at most 4000 DOF)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0" min="0" max="4000"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="wind_seed" valueReference="5" description="Seed of the fluctuating wind field (the vehicle&apos;s wind_seed: same seed, same wind)" causality="parameter" variability="fixed" initial="exact">
@@ -89,7 +89,7 @@
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="wind_frequencies" valueReference="6" description="Frequency lines of the wind field (a power of two); the field repeats after wind_frequencies/wind_f_max seconds" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1024" min="2"/>
+      <Integer start="1024" min="2" max="16384"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="rigid_supports" valueReference="10" description="Bearings on rigid ground instead of piers (textbook simply supported spans)" causality="parameter" variability="fixed" initial="exact">

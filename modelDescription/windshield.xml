@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="windshield" guid="{a78606fb-3b36-559a-8d10-7f29390bbd78}" description="U-section rubber outer windshield of a high-speed train: modal superposition of measured modes under mapped aerodynamic pressure (seed 000)" version="0.1.0" generationTool="railcosim fmi2-export" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="windshield" guid="{af67de45-7389-56f6-ac6f-6cf7e30ae036}" description="U-section rubber outer windshield of a high-speed train: modal superposition of measured modes under mapped aerodynamic pressure (seed 000)" version="0.1.0" generationTool="railcosim fmi2-export" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="windshield" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -57,8 +57,8 @@
       <String start=""/>
     </ScalarVariable>
     <!-- index 5 -->
-    <ScalarVariable name="position" valueReference="5" description="Gangway index counted from the head car (1 = between cars 1 and 2); the synthetic load is livelier from gangway 2 on" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1" min="1"/>
+    <ScalarVariable name="position" valueReference="5" description="Gangway index counted from the head car (1 = between cars 1 and 2, 15 = between cars 15 and 16 of a 16-car train); the synthetic load is livelier from gangway 2 on" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="1" max="15"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="seed" valueReference="6" description="Seed of the synthetic load&apos;s random processes" causality="parameter" variability="fixed" initial="exact">

@@ -16,7 +16,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::external;
 use crate::structure::{BridgeSpec, FeModel, Location, TrackLine};
-use crate::variables::{MAX_LOADS, MAX_SPANS};
+use crate::variables::{
+    MAX_ELEMENTS_PER_SPAN, MAX_LOADS, MAX_MODAL_DOF, MAX_PIER_ELEMENTS, MAX_SPANS, MAX_WIND_FREQUENCIES,
+};
 
 /// Parameters as set through the variable table (defaults = the table's start values).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -237,25 +239,24 @@ impl Parameters {
 
     /// The built-in structure.
     pub fn bridge_spec(&self) -> Result<BridgeSpec, String> {
-        let count = |name: &str, v: i32, min: i32| {
-            if v >= min {
-                Ok(v as usize)
-            } else {
-                Err(format!("{name} must be ≥ {min}, got {v}"))
-            }
+        let count = |name: &str, v: i32, min: usize, max: usize| match usize::try_from(v) {
+            Ok(n) if (min..=max).contains(&n) => Ok(n),
+            _ => Err(format!("{name} must lie in {min} … {max}, got {v}")),
         };
-        let n_spans = count("n_spans", self.n_spans, 1)?;
-        if n_spans > MAX_SPANS {
-            return Err(format!("n_spans must be ≤ {MAX_SPANS}, got {n_spans}"));
-        }
+        let n_spans = count("n_spans", self.n_spans, 1, MAX_SPANS)?;
         Ok(BridgeSpec {
             n_spans,
             span_length: self.span_length,
             bearing_spacing: self.bearing_spacing,
             joint_gap: self.joint_gap,
             pier_height: self.pier_height,
-            elements_per_span: count("elements_per_span", self.elements_per_span, 2)?,
-            pier_elements: count("pier_elements", self.pier_elements, 1)?,
+            elements_per_span: count(
+                "elements_per_span",
+                self.elements_per_span,
+                2,
+                MAX_ELEMENTS_PER_SPAN,
+            )?,
+            pier_elements: count("pier_elements", self.pier_elements, 1, MAX_PIER_ELEMENTS)?,
             rigid_supports: self.rigid_supports,
             deck: self.deck_section(),
             pier: self.pier_section(),
@@ -303,7 +304,14 @@ impl Parameters {
     /// The shared wind field's spec (the vehicle builds the same from the same parameters).
     pub fn wind_spec(&self) -> Result<WindSpec, String> {
         let n = usize::try_from(self.wind_frequencies)
-            .map_err(|_| format!("wind_frequencies must be > 0, got {}", self.wind_frequencies))?;
+            .ok()
+            .filter(|n| (2..=MAX_WIND_FREQUENCIES).contains(n))
+            .ok_or_else(|| {
+                format!(
+                    "wind_frequencies must lie in 2 … {MAX_WIND_FREQUENCIES}, got {}",
+                    self.wind_frequencies
+                )
+            })?;
         Ok(WindSpec {
             mean_speed: self.wind_speed,
             height: self.wind_height,
@@ -483,11 +491,18 @@ impl Model {
             )));
         }
         let (alpha, beta) = p.rayleigh().map_err(err)?;
+        p.wind_spec().map_err(err)?;
         let n_modes =
             usize::try_from(p.n_modes).map_err(|_| err(format!("n_modes must be ≥ 0, got {}", p.n_modes)))?;
         if n_modes > n {
             return Err(err(format!(
                 "n_modes = {n_modes} exceeds the {n} degrees of freedom of the model"
+            )));
+        }
+        if n_modes > 0 && n > MAX_MODAL_DOF {
+            return Err(err(format!(
+                "mode superposition needs the dense eigensolution of the {n}-DOF model; at most {MAX_MODAL_DOF} DOF \
+                 are supported (use n_modes = 0, Newmark on the full banded system, or fewer elements)"
             )));
         }
         let (modal, k_factor) = if n_modes > 0 {

@@ -8,6 +8,14 @@ use crate::model::Parameters;
 pub const MAX_LOADS: usize = 64;
 /// Spans whose midspan outputs the interface exposes.
 pub const MAX_SPANS: usize = 20;
+/// Most beam elements per span (memory and time grow with it; 64 resolves far beyond the wheel base).
+pub const MAX_ELEMENTS_PER_SPAN: usize = 64;
+/// Most beam elements per pier.
+pub const MAX_PIER_ELEMENTS: usize = 32;
+/// Most frequency lines of the wind field.
+pub const MAX_WIND_FREQUENCIES: usize = 16_384;
+/// Most degrees of freedom for mode superposition (the eigensolver is dense: 4000 DOF take 128 MB).
+pub const MAX_MODAL_DOF: usize = 4000;
 
 /// Value references.
 pub mod vr {
@@ -151,16 +159,16 @@ const MID_OUT: [(&str, &str, &str); 4] = [
 /// The model's static description.
 pub fn model_info() -> ModelInfo {
     let p = Parameters::default();
-    let int = |name: &str, vr: u32, v: i32, min: f64, d: &str| {
-        Variable::parameter(name, vr, Value::Integer(v), d).with_range(Some(min), None)
+    let int = |name: &str, vr: u32, v: i32, min: f64, max: usize, d: &str| {
+        Variable::parameter(name, vr, Value::Integer(v), d).with_range(Some(min), Some(max as f64))
     };
     let mut v = vec![
-        int("n_spans", vr::N_SPANS, p.n_spans, 1.0, "Number of simply supported spans (at most 20)").with_range(Some(1.0), Some(MAX_SPANS as f64)),
-        int("elements_per_span", vr::ELEMENTS_PER_SPAN, p.elements_per_span, 2.0, "Euler-Bernoulli beam elements between the bearings of a span (plus one per overhang)"),
-        int("pier_elements", vr::PIER_ELEMENTS, p.pier_elements, 1.0, "Beam elements per pier"),
-        int("n_modes", vr::N_MODES, p.n_modes, 0.0, "0 = Newmark on the full FE system; n > 0 = mode superposition of the first n modes of K phi = w^2 M phi"),
+        int("n_spans", vr::N_SPANS, p.n_spans, 1.0, MAX_SPANS, "Number of simply supported spans"),
+        int("elements_per_span", vr::ELEMENTS_PER_SPAN, p.elements_per_span, 2.0, MAX_ELEMENTS_PER_SPAN, "Euler-Bernoulli beam elements between the bearings of a span (plus one per overhang)"),
+        int("pier_elements", vr::PIER_ELEMENTS, p.pier_elements, 1.0, MAX_PIER_ELEMENTS, "Beam elements per pier"),
+        int("n_modes", vr::N_MODES, p.n_modes, 0.0, MAX_MODAL_DOF, "0 = Newmark on the full FE system; n > 0 = mode superposition of the first n modes of K phi = w^2 M phi (dense eigensolver: models of at most 4000 DOF)"),
         Variable::parameter("wind_seed", vr::WIND_SEED, Value::Integer(p.wind_seed), "Seed of the fluctuating wind field (the vehicle's wind_seed: same seed, same wind)"),
-        int("wind_frequencies", vr::WIND_FREQUENCIES, p.wind_frequencies, 2.0, "Frequency lines of the wind field (a power of two); the field repeats after wind_frequencies/wind_f_max seconds"),
+        int("wind_frequencies", vr::WIND_FREQUENCIES, p.wind_frequencies, 2.0, MAX_WIND_FREQUENCIES, "Frequency lines of the wind field (a power of two); the field repeats after wind_frequencies/wind_f_max seconds"),
         Variable::parameter("rigid_supports", vr::RIGID_SUPPORTS, Value::Boolean(p.rigid_supports), "Bearings on rigid ground instead of piers (textbook simply supported spans)"),
         Variable::parameter("wind_barrier", vr::WIND_BARRIER, Value::Boolean(p.wind_barrier), "Wind barrier on the deck (selects the steady deck loads with or without barrier)"),
         Variable::parameter("buffeting", vr::BUFFETING, Value::Boolean(p.buffeting), "Add buffeting from the fluctuating wind field to the steady wind (when wind_speed > 0)"),

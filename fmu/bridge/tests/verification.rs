@@ -441,7 +441,9 @@ fn buffeting_is_deterministic_and_excites_the_deck() {
 fn bad_parameters_fail_with_a_precise_message() {
     let env = Environment::default();
     let fails = |p: Parameters, needle: &str| {
-        let e = Model::new(&p, &env, &Inputs::default(), 0.0).unwrap_err();
+        let Err(e) = Model::new(&p, &env, &Inputs::default(), 0.0) else {
+            panic!("parameters accepted; expected an error naming '{needle}'");
+        };
         assert!(e.message.contains(needle), "'{}' lacks '{needle}'", e.message);
     };
     fails(
@@ -471,6 +473,30 @@ fn bad_parameters_fail_with_a_precise_message() {
             ..Parameters::default()
         },
         "pier_height",
+    );
+    fails(
+        Parameters {
+            elements_per_span: 1 << 30,
+            ..Parameters::default()
+        },
+        "elements_per_span must lie in 2 … 64",
+    );
+    fails(
+        Parameters {
+            wind_frequencies: i32::MAX,
+            ..Parameters::default()
+        },
+        "wind_frequencies must lie in 2 … 16384",
+    );
+    // 20 spans × 64 elements: ~9000 DOF; a dense eigensolution would take GB and hours.
+    fails(
+        Parameters {
+            n_spans: 20,
+            elements_per_span: 64,
+            n_modes: 10,
+            ..Parameters::default()
+        },
+        "at most 4000 DOF",
     );
     fails(
         Parameters {

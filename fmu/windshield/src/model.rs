@@ -252,9 +252,9 @@ impl Model {
                 p.rtol
             )));
         }
-        if p.position < 1 {
+        if !(1..=15).contains(&p.position) {
             return Err(fail(format!(
-                "parameter position must be ≥ 1 (gangway index), got {}",
+                "parameter position must lie in 1 … 15 (gangway index of a train of at most 16 cars), got {}",
                 p.position
             )));
         }

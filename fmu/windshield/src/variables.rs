@@ -125,8 +125,8 @@ pub fn model_info() -> ModelInfo {
             Value::String(String::new()),
             "CFD pressure CSV: header time,<points>; rows side,s_m,h_m; then time [s] and outer-minus-inner pressures [Pa] (used when load_source contains file)",
         ),
-        Variable::parameter("position", vr::POSITION, Value::Integer(1), "Gangway index counted from the head car (1 = between cars 1 and 2); the synthetic load is livelier from gangway 2 on")
-            .with_range(Some(1.0), None),
+        Variable::parameter("position", vr::POSITION, Value::Integer(1), "Gangway index counted from the head car (1 = between cars 1 and 2, 15 = between cars 15 and 16 of a 16-car train); the synthetic load is livelier from gangway 2 on")
+            .with_range(Some(1.0), Some(15.0)),
         Variable::parameter("seed", vr::SEED, Value::Integer(1), "Seed of the synthetic load's random processes"),
         Variable::parameter("integrator", vr::INTEGRATOR, Value::String("rk45".into()), "rk45 (Dormand-Prince 5(4), error control, dense output, like ode45) or exact (exact discrete solution, loads linear between samples)"),
         real_parameter("rtol", vr::RTOL, 1e-6, "1", Some(0.0), "Relative tolerance of rk45"),
