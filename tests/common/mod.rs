@@ -142,3 +142,33 @@ pub fn run_python(script: &str, args: &[&str]) -> String {
 pub fn railcosim_bin() -> PathBuf {
     PathBuf::from(env!("CARGO_BIN_EXE_railcosim"))
 }
+
+/// The faulty C unit (`tests/fixtures/faulty.c`, compiled with gcc) as an unpacked FMU folder, built
+/// once per test binary. Its parameter `mode` picks what `fmi2DoStep` does from `t >= fault_time`
+/// (0.5 s by default): 0 fine, 1 fmi2Error, 2 fmi2Fatal, 3 segfault, 4 abort, 5 exit(3), 6 NaN
+/// output with fmi2OK, 7 hang; e.g. `railcosim run <folder> --set faulty.mode=6`.
+pub fn faulty() -> &'static PathBuf {
+    static CELL: OnceLock<PathBuf> = OnceLock::new();
+    CELL.get_or_init(|| {
+        let fixtures = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures");
+        let folder = Path::new(env!("CARGO_TARGET_TMPDIR"))
+            .join("test-fmu")
+            .join(format!("faulty-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&folder);
+        let bin = folder.join("binaries").join(railcosim::fmi2::PLATFORM);
+        std::fs::create_dir_all(&bin).unwrap();
+        std::fs::copy(fixtures.join("faulty.xml"), folder.join("modelDescription.xml")).unwrap();
+        let output = Command::new(std::env::var_os("CC").unwrap_or_else(|| "gcc".into()))
+            .args(["-shared", "-fPIC", "-O2", "-Wall", "-Wextra", "-Werror", "-o"])
+            .arg(bin.join(format!("faulty{}", std::env::consts::DLL_SUFFIX)))
+            .arg(fixtures.join("faulty.c"))
+            .output()
+            .unwrap();
+        assert!(
+            output.status.success(),
+            "gcc tests/fixtures/faulty.c failed:\n{}",
+            String::from_utf8_lossy(&output.stderr)
+        );
+        folder
+    })
+}
