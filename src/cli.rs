@@ -29,6 +29,24 @@ pub enum AlgorithmName {
     Iterative,
 }
 
+/// What a numerical fault does.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum OnFaultName {
+    /// Stop the run, saying when, where and why.
+    Stop,
+    /// Warn (once per variable) and go on.
+    Continue,
+}
+
+impl From<OnFaultName> for OnFault {
+    fn from(name: OnFaultName) -> OnFault {
+        match name {
+            OnFaultName::Stop => OnFault::Stop,
+            OnFaultName::Continue => OnFault::Continue,
+        }
+    }
+}
+
 /// Options of `railcosim run`.
 #[derive(Debug, Args)]
 pub struct RunArgs {
@@ -67,6 +85,13 @@ pub struct RunArgs {
     /// Accept a step that does not converge with a warning instead of stopping (iterative).
     #[arg(long)]
     pub warn_non_convergence: bool,
+    /// The iteration diverges once the largest change of a coupled value exceeds this multiple of the step's smallest (iterative).
+    #[arg(long, default_value_t = 1e6)]
+    pub divergence: f64,
+    /// Numerical faults (a non-finite value from a unit, a diverging iteration): stop the run, or
+    /// report them and go on (a diverging step is then taken explicitly).
+    #[arg(long, value_enum, default_value = "stop")]
+    pub on_fault: OnFaultName,
     /// Stepping order for gauss-seidel and iterative, comma-separated component names.
     #[arg(long, value_delimiter = ',')]
     pub order: Vec<String>,
@@ -182,7 +207,7 @@ pub fn run(args: &RunArgs) -> Result<(), String> {
         tolerance: None,
         logging: args.fmu_logging,
         isolate: args.isolate,
-        on_fault: OnFault::Stop,
+        on_fault: args.on_fault.into(),
     };
     let names: Vec<String> = system.components.iter().map(|c| c.name.clone()).collect();
     let order: Vec<&str> = args.order.iter().map(String::as_str).collect();
@@ -205,6 +230,8 @@ pub fn run(args: &RunArgs) -> Result<(), String> {
             } else {
                 NonConvergence::Error
             },
+            divergence: args.divergence,
+            on_divergence: args.on_fault.into(),
             gauss_seidel: !args.jacobi_sweeps,
             order: indices,
         })),

@@ -364,3 +364,50 @@ fn non_convergence_is_an_error_or_a_warning_by_option() {
     let table = simulate(&system, &mut Iterative::new(lenient), 0.1, 0.05).unwrap();
     assert_eq!(table.iterations, vec![0, 2, 2]);
 }
+
+#[test]
+fn a_diverging_iteration_is_detected_and_stops_or_falls_back_by_option() {
+    let (left, right) = gomes();
+    let system = split_system(&left, &right, true);
+    // Over-relaxing the Dirichlet–Neumann iteration (which converges at ω = 1 in about 64 sweeps,
+    // its error alternating in sign) makes its error factor |1 − ω(1 − λ)| > 1.
+    let plain = IterativeOptions {
+        max_iterations: 200,
+        relaxation: 3.0,
+        ..IterativeOptions::default()
+    };
+    let err = simulate(&system, &mut Iterative::new(plain.clone()), 1.0, 0.05).unwrap_err();
+    println!("{err}");
+    let RunError::Diverged {
+        time,
+        iterations,
+        first,
+        last,
+    } = err
+    else {
+        panic!("expected a diverging iteration, got {err}");
+    };
+    assert_eq!(time, 0.0);
+    assert!(iterations < 200, "detected before the iteration limit");
+    assert!(last > 1e6 * first, "{first:e} → {last:e}");
+
+    // Continue: every step falls back to one sweep from the values at its start, which is exactly
+    // explicit Gauss–Seidel coupling in the same order.
+    let lenient = IterativeOptions {
+        on_divergence: OnFault::Continue,
+        ..plain
+    };
+    let fallen = simulate(&system, &mut Iterative::new(lenient), 1.0, 0.05).unwrap();
+    let explicit = simulate(&system, &mut GaussSeidel::default(), 1.0, 0.05).unwrap();
+    assert_eq!(fallen.rows.len(), 21);
+    for (a, b) in fallen.rows.iter().zip(&explicit.rows) {
+        for (x, y) in a.iter().zip(b) {
+            assert_eq!(
+                x.to_bits(),
+                y.to_bits(),
+                "fallback step differs from Gauss–Seidel"
+            );
+        }
+    }
+    assert!(fallen.iterations[1..].iter().all(|&i| i > 1 && i < 200));
+}

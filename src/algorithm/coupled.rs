@@ -113,6 +113,15 @@ impl Ports {
         Ok(())
     }
 
+    /// Every Real value that is NaN or infinite: (value reference, value).
+    pub fn non_finite(&self) -> impl Iterator<Item = (u32, f64)> + '_ {
+        self.real
+            .iter()
+            .zip(&self.reals)
+            .filter(|(_, v)| !v.is_finite())
+            .map(|(&vr, &v)| (vr, v))
+    }
+
     /// All values as numbers, in slot order (Real, then Integer, then Boolean).
     pub fn values(&self, out: &mut Vec<f64>) {
         out.extend_from_slice(&self.reals);
@@ -237,6 +246,22 @@ impl Coupled {
             names: resolved.components.iter().map(|c| c.name.clone()).collect(),
             time: f64::NAN,
         })
+    }
+
+    /// Every observed Real value that is NaN or infinite: (unit, variable name, value).
+    pub fn non_finite(&self) -> Vec<(usize, String, f64)> {
+        let mut found = Vec::new();
+        for (u, slot) in self.slots.iter().enumerate() {
+            for (vr, v) in slot.observed.non_finite() {
+                let name = slot
+                    .instance
+                    .description()
+                    .by_vr(BaseType::Real, vr)
+                    .map_or_else(|| format!("Real #{vr}"), |var| var.name.clone());
+                found.push((u, name, v));
+            }
+        }
+        found
     }
 
     /// Observes a variable (read after every step); returns its slot.

@@ -56,6 +56,7 @@ impl Algorithm for GaussSeidel {
             iterations: 1,
             converged: true,
             residual: 0.0,
+            fell_back: false,
         })
     }
 }

@@ -9,7 +9,7 @@
 //! Dirichlet–Neumann iteration: one scalar interface force per connection, which Aitken's relaxation
 //! makes converge in a few sweeps even where the plain iteration diverges.
 
-use super::{Algorithm, Coupled, RunError, StepStats};
+use super::{Algorithm, Coupled, OnFault, RunError, StepStats};
 
 /// What to do when a step does not converge within the iteration limit.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -36,6 +36,12 @@ pub struct IterativeOptions {
     pub relaxation: f64,
     /// What a step that does not converge does.
     pub on_non_convergence: NonConvergence,
+    /// The iteration diverges once the largest change of a coupled value exceeds this multiple of
+    /// the smallest such change seen in the step (or is not finite).
+    pub divergence: f64,
+    /// What a diverging step does: stop with [`RunError::Diverged`], or warn and take the step
+    /// explicitly (one sweep from the values at the step's start).
+    pub on_divergence: OnFault,
     /// Sweep the units one after another (Gauss–Seidel) rather than all from the same guesses.
     pub gauss_seidel: bool,
     /// The sweep order by unit index (empty: the system's order; missing units are appended).
@@ -51,6 +57,8 @@ impl Default for IterativeOptions {
             aitken: false,
             relaxation: 1.0,
             on_non_convergence: NonConvergence::Error,
+            divergence: 1e6,
+            on_divergence: OnFault::Stop,
             gauss_seidel: true,
             order: Vec::new(),
         }
@@ -66,6 +74,7 @@ pub struct Iterative {
     iterated: Vec<(usize, usize)>,
     /// For each unit, the range of its iterated connections in `iterated` (sorted by unit order).
     guess: Vec<f64>,
+    first_guess: Vec<f64>,
     residual: Vec<f64>,
     previous_residual: Vec<f64>,
 }
@@ -119,6 +128,12 @@ impl Algorithm for Iterative {
                 slot.instance.name()
             )));
         }
+        if !(self.options.divergence > 1.0) {
+            return Err(RunError::Settings(format!(
+                "the divergence factor must be > 1, not {}",
+                self.options.divergence
+            )));
+        }
         if self.options.max_iterations == 0 {
             return Err(RunError::Settings(
                 "the maximum number of iterations must be at least 1".into(),
@@ -161,8 +176,10 @@ impl Algorithm for Iterative {
         self.guess.clear();
         self.guess
             .extend(self.iterated.iter().map(|&(u, k)| coupled.incoming_value(u, k)));
+        self.first_guess.clone_from(&self.guess);
         let mut omega = self.options.relaxation;
         let mut residual = f64::INFINITY;
+        let mut smallest = f64::INFINITY;
         let mut iterations = 0;
         while iterations < max_iterations {
             if iterations > 0 {
@@ -175,18 +192,30 @@ impl Algorithm for Iterative {
             std::mem::swap(&mut self.residual, &mut self.previous_residual);
             self.residual.clear();
             residual = 0.0;
+            let mut change: f64 = 0.0;
             for (i, &(u, k)) in self.iterated.iter().enumerate() {
                 let new = coupled.incoming_value(u, k);
                 let r = new - self.guess[i];
                 self.residual.push(r);
                 residual = f64::max(residual, r.abs() / (atol + rtol * new.abs()));
+                change = if r.is_finite() {
+                    change.max(r.abs())
+                } else {
+                    f64::INFINITY
+                };
             }
             if residual <= 1.0 {
                 return Ok(StepStats {
                     iterations,
                     converged: true,
                     residual,
+                    fell_back: false,
                 });
+            }
+            // The scaled change saturates near 1/rtol as values blow up; the absolute one does not.
+            smallest = smallest.min(change);
+            if !change.is_finite() || change > self.options.divergence * smallest {
+                return self.diverged(coupled, t, h, iterations, smallest, change);
             }
             if aitken && iterations > 1 {
                 let mut num = 0.0;
@@ -219,6 +248,44 @@ impl Algorithm for Iterative {
             iterations,
             converged: false,
             residual,
+            fell_back: false,
+        })
+    }
+}
+
+impl Iterative {
+    /// A diverging step: [`RunError::Diverged`], or (continue) one explicit sweep from the first
+    /// guesses after restoring the states.
+    fn diverged(
+        &mut self,
+        coupled: &mut Coupled,
+        t: f64,
+        h: f64,
+        iterations: u32,
+        first: f64,
+        last: f64,
+    ) -> Result<StepStats, RunError> {
+        let error = RunError::Diverged {
+            time: t,
+            iterations,
+            first,
+            last,
+        };
+        if self.options.on_divergence == OnFault::Stop {
+            return Err(error);
+        }
+        log::warn!("{error}");
+        log::warn!("at t = {t} s: taking this step explicitly (one sweep from the values at t)");
+        for slot in &mut coupled.slots {
+            slot.restore().map_err(|e| RunError::unit(t, e))?;
+        }
+        self.guess.clone_from(&self.first_guess);
+        self.sweep(coupled, t, h)?;
+        Ok(StepStats {
+            iterations: iterations + 1,
+            converged: false,
+            residual: last,
+            fell_back: true,
         })
     }
 }

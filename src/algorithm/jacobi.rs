@@ -55,6 +55,7 @@ impl Algorithm for Jacobi {
             iterations: 1,
             converged: true,
             residual: 0.0,
+            fell_back: false,
         })
     }
 }

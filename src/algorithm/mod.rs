@@ -12,6 +12,7 @@ pub use gauss_seidel::GaussSeidel;
 pub use iterative::{Iterative, IterativeOptions, NonConvergence};
 pub use jacobi::Jacobi;
 
+use std::collections::HashSet;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 use crate::fmi2::Fmi2Error;
@@ -26,6 +27,8 @@ pub struct StepStats {
     pub converged: bool,
     /// The last scaled change of the coupled inputs (≤ 1 means converged; 0 if not iterating).
     pub residual: f64,
+    /// The iteration diverged and the step was taken explicitly instead (`OnFault::Continue`).
+    pub fell_back: bool,
 }
 
 /// A strategy that advances all units over one macro step.
@@ -63,6 +66,30 @@ pub enum RunError {
         iterations: u32,
         /// The last scaled change.
         residual: f64,
+    },
+    /// A unit produced a NaN or infinite value (reported at the communication point it appeared).
+    #[error("at t = {time} s: {component}.{variable} = {value} (not finite); the run stops (--on-fault continue goes on)")]
+    NonFinite {
+        /// The communication point, s.
+        time: f64,
+        /// The component.
+        component: String,
+        /// The variable.
+        variable: String,
+        /// The value (NaN or ±inf).
+        value: f64,
+    },
+    /// Iterative coupling diverged: the coupled values grew from sweep to sweep (or became non-finite).
+    #[error("at t = {time} s: the coupling iteration diverges: the largest change of a coupled value grew from {first:.3e} to {last:.3e} in {iterations} sweeps; the run stops (--on-fault continue takes the step explicitly)")]
+    Diverged {
+        /// The communication point at the start of the step, s.
+        time: f64,
+        /// Sweeps made.
+        iterations: u32,
+        /// The smallest change of a coupled value seen in the step.
+        first: f64,
+        /// The last change.
+        last: f64,
     },
     /// The run's settings are unusable.
     #[error("{0}")]
@@ -186,6 +213,9 @@ pub struct RunSummary {
     pub not_converged: u64,
     /// The time reached, s.
     pub end_time: f64,
+    /// Numerical faults reported and gone past (`OnFault::Continue`): non-finite values and
+    /// diverged iterations, one per variable and communication point.
+    pub faults: u64,
 }
 
 /// Instantiates, initializes and runs `resolved` with `algorithm`; the observer sees every step.
@@ -257,8 +287,11 @@ fn run_steps(
         iterations: 0,
         converged: true,
         residual: 0.0,
+        fell_back: false,
     };
     observer.observe(0, settings.start, steps == 0, coupled, &initial)?;
+    let mut reported = HashSet::new();
+    summary.faults += check_finite(coupled, settings.start, settings.on_fault, &mut reported)?;
     for n in 0..steps {
         let t = settings.point(n, steps);
         if cancel.load(Ordering::Relaxed) {
@@ -274,9 +307,41 @@ fn run_steps(
             summary.not_converged += 1;
         }
         observer.observe(n + 1, t_next, n + 1 == steps, coupled, &stats)?;
+        summary.faults += check_finite(coupled, t_next, settings.on_fault, &mut reported)?;
+        summary.faults += u64::from(stats.fell_back);
         progress(n + 1, steps);
     }
     Ok(summary)
+}
+
+/// Stops at the first non-finite observed value (after it was recorded), or with
+/// [`OnFault::Continue`] warns once per variable and counts every occurrence.
+fn check_finite(
+    coupled: &Coupled,
+    t: f64,
+    on_fault: OnFault,
+    reported: &mut HashSet<(usize, String)>,
+) -> Result<u64, RunError> {
+    let found = coupled.non_finite();
+    let count = found.len() as u64;
+    for (u, variable, value) in found {
+        let component = coupled.names.get(u).cloned().unwrap_or_default();
+        if on_fault == OnFault::Stop {
+            return Err(RunError::NonFinite {
+                time: t,
+                component,
+                variable,
+                value,
+            });
+        }
+        if reported.insert((u, variable.clone())) {
+            log::warn!(
+                "at t = {t} s: {component}.{variable} = {value} (not finite); recorded as is, going on \
+                 (--on-fault continue; later occurrences are counted, not shown)"
+            );
+        }
+    }
+    Ok(count)
 }
 
 /// An observer that keeps nothing.
