@@ -10,7 +10,7 @@
 //! with the result, its FMI state and every log record the call produced, which the parent logs
 //! again, so messages and errors read exactly as without isolation.
 
-use std::io::{self, Read, Write};
+use std::io::{self, BufReader, Read, Write};
 use std::os::fd::{AsFd, OwnedFd};
 use std::os::unix::net::UnixStream;
 use std::os::unix::process::ExitStatusExt;
@@ -195,7 +195,7 @@ fn write_frame<T: Serialize>(stream: &mut UnixStream, buffer: &mut Vec<u8>, mess
     written
 }
 
-fn read_frame<T: DeserializeOwned>(stream: &mut UnixStream, buffer: &mut Vec<u8>) -> io::Result<T> {
+fn read_frame<T: DeserializeOwned>(stream: &mut impl Read, buffer: &mut Vec<u8>) -> io::Result<T> {
     let mut length = [0; 4];
     stream.read_exact(&mut length)?;
     let length = u32::from_le_bytes(length) as usize;
@@ -301,6 +301,8 @@ pub(crate) struct Remote {
     pid: u32,
     child: Child,
     socket: UnixStream,
+    /// The same socket, buffered for reading (a frame usually arrives in one read).
+    reader: BufReader<UnixStream>,
     buffer: Vec<u8>,
     /// The process has ended (and was waited for): no further calls.
     dead: bool,
@@ -341,6 +343,17 @@ impl Fmu {
                     host.display()
                 ))
             })?;
+        let reader = match ours.try_clone() {
+            Ok(clone) => BufReader::new(clone),
+            Err(e) => {
+                let mut child = child;
+                let _ = child.kill();
+                let _ = child.wait();
+                return Err(not_started(format!(
+                    "could not be started: cannot clone its socket: {e}"
+                )));
+            }
+        };
         let mut remote = Remote {
             name: name.to_string(),
             description: self.description_arc(),
@@ -348,6 +361,7 @@ impl Fmu {
             pid: child.id(),
             child,
             socket: ours,
+            reader,
             buffer: Vec::new(),
             dead: false,
             _fmu: self.clone(),
@@ -396,7 +410,7 @@ impl Remote {
     /// Reads the host's first frame: it is a unit host of this protocol and has opened the unit.
     fn handshake(&mut self, host: &Path) -> Result<(), Fmi2Error> {
         const F: &str = "fmi2Instantiate";
-        let hello: Hello = match read_frame(&mut self.socket, &mut self.buffer) {
+        let hello: Hello = match read_frame(&mut self.reader, &mut self.buffer) {
             Ok(hello) => hello,
             Err(e) => {
                 let mut error = self.died(F, &e);
@@ -496,7 +510,7 @@ impl Remote {
         if let Err(e) = write_frame(&mut self.socket, &mut self.buffer, request) {
             return Err(self.died(function, &e));
         }
-        let response: Response = match read_frame(&mut self.socket, &mut self.buffer) {
+        let response: Response = match read_frame(&mut self.reader, &mut self.buffer) {
             Ok(response) => response,
             Err(e) => return Err(self.died(function, &e)),
         };
@@ -792,6 +806,11 @@ pub fn serve(folder: &Path, log_level: u8) -> Result<(), String> {
         .try_clone_to_owned()
         .map_err(|e| format!("unit host: no stdin: {e}"))?;
     let mut socket = UnixStream::from(fd);
+    let mut reader = BufReader::new(
+        socket
+            .try_clone()
+            .map_err(|e| format!("unit host: cannot clone stdin: {e}"))?,
+    );
     let mut buffer = Vec::new();
     let fmu = Fmu::open(folder).map_err(|e| e.to_string());
     let hello = Hello {
@@ -805,7 +824,7 @@ pub fn serve(folder: &Path, log_level: u8) -> Result<(), String> {
     };
     let mut instance: Option<Instance> = None;
     loop {
-        let request: Request = match read_frame(&mut socket, &mut buffer) {
+        let request: Request = match read_frame(&mut reader, &mut buffer) {
             Ok(request) => request,
             Err(e) if e.kind() == io::ErrorKind::UnexpectedEof => return Ok(()),
             Err(e) => return Err(format!("unit host: {e}")),
