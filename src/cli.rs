@@ -301,6 +301,12 @@ pub fn run(args: &RunArgs) -> Result<(), String> {
             } else {
                 String::new()
             };
+            if summary.faults > 0 {
+                log::warn!(
+                    "{} numerical faults were gone past (--on-fault continue); the results hold them as recorded",
+                    summary.faults
+                );
+            }
             if !quiet {
                 eprintln!(
                     "{}: {} steps of {} s with {} to t = {} s in {:.2} s; {rows} rows in {}{iterations}",
