@@ -91,13 +91,44 @@ fn a_unit_failing_in_do_step_stops_the_run_naming_unit_call_and_time() {
         }
         assert_eq!(lines[0], lines[1], "isolation changes the message");
     }
+    // With -v the unit's log record is shown too, replayed from the unit's process unchanged.
+    let mut logs = Vec::new();
+    for isolate in [false, true] {
+        let csv = dir.join("verbose.csv");
+        let mut args = vec![
+            "run",
+            common::faulty().to_str().unwrap(),
+            "--stop",
+            "1",
+            "--step",
+            "0.01",
+            "--set",
+            "faulty.mode=1",
+            "-v",
+            "-q",
+            "-o",
+            csv.to_str().unwrap(),
+        ];
+        if isolate {
+            args.push("--isolate");
+        }
+        logs.push(stderr(&railcosim(&args)));
+    }
+    assert!(
+        logs[0].contains("info: [faulty] logStatusError: fmi2DoStep at t = 0.5 s: failing with fmi2Error"),
+        "{}",
+        logs[0]
+    );
+    assert_eq!(logs[0], logs[1]);
 }
 
 #[test]
 fn a_crashing_unit_kills_the_master_in_process_and_is_reported_isolated() {
     let dir = common::scratch("isolation-crash");
-    // (mode, how the in-process master ends, how the isolated unit's death is reported)
-    let cases: [(u32, (Option<i32>, Option<i32>), &str); 3] = [
+    // (mode, how the in-process master ends as (exit code, signal), how the isolated unit's death is
+    // reported)
+    type Ending = (Option<i32>, Option<i32>);
+    let cases: [(u32, Ending, &str); 3] = [
         (3, (None, Some(11)), "killed by signal 11 (SIGSEGV"),
         (4, (None, Some(6)), "killed by signal 6 (SIGABRT"),
         (5, (Some(3), None), "exited with status 3"),
