@@ -791,8 +791,25 @@ impl Model {
             }
         }
         self.time = t_end;
-        if self.state.u.iter().any(|x| !x.is_finite()) {
-            return Err(err(format!("the solution became non-finite at t = {t_end} s")));
+        let kinds = [
+            ("displacement", &self.state.u),
+            ("velocity", &self.state.v),
+            ("acceleration", &self.state.a),
+        ];
+        for (kind, x) in kinds {
+            if let Some(d) = x.iter().position(|v| !v.is_finite()) {
+                let coordinate = if self.core.modal.is_some() {
+                    "modal coordinate"
+                } else {
+                    "DOF"
+                };
+                return Err(err(format!(
+                    "the solution became non-finite in the step to t = {t_end} s: {kind} of {coordinate} {} = {}; \
+                     the loads or inputs are beyond the model's range",
+                    d + 1,
+                    x[d]
+                )));
+            }
         }
         Ok(())
     }

@@ -543,3 +543,20 @@ fn bad_parameters_fail_with_a_precise_message() {
         .set_real(bridge::variables::vr::LOAD_X + 3, f64::INFINITY)
         .is_err());
 }
+
+#[test]
+fn a_non_finite_state_fails_the_step_naming_the_dof() {
+    let p = single_span(8);
+    let mut b = Bridge::with_params(p.clone());
+    b.inputs.x[0] = p.bearing_spacing / 2.0;
+    b.init(&Environment::default()).unwrap();
+    b.advance(0.01).unwrap();
+    // A finite force at the edge of the number range overflows the Newmark update.
+    b.inputs.fz[0] = -f64::MAX;
+    let e = b.advance(0.02).unwrap_err().message;
+    println!("{e}");
+    assert!(
+        e.contains("non-finite in the step to t = 0.02 s") && e.contains("of DOF "),
+        "{e}"
+    );
+}

@@ -58,7 +58,17 @@ impl Vehicle {
             return Err(UnitError::new("do_step before initialisation"));
         };
         m.step(t_end, &self.inputs, self.params.dt_max)?;
-        for e in m.take_events() {
+        m.check_state()?;
+        let events = m.take_events();
+        if self.params.stop_on_lift_off {
+            if let Some(first) = events.first() {
+                return Err(UnitError::new(format!(
+                    "vehicle: {first} (stop_on_lift_off = true; {} such events in this step)",
+                    events.len()
+                )));
+            }
+        }
+        for e in events {
             log.warning(&format!("vehicle: {e}"));
         }
         Ok(())
@@ -228,6 +238,7 @@ impl Unit for Vehicle {
         Ok(match vr {
             vr::WIND_BARRIER => self.params.wind_barrier,
             vr::BUFFETING => self.params.buffeting,
+            vr::STOP_ON_LIFT_OFF => self.params.stop_on_lift_off,
             _ => return Err(no_variable("Boolean", vr)),
         })
     }
@@ -236,6 +247,7 @@ impl Unit for Vehicle {
         let f = match vr {
             vr::WIND_BARRIER => &mut self.params.wind_barrier,
             vr::BUFFETING => &mut self.params.buffeting,
+            vr::STOP_ON_LIFT_OFF => &mut self.params.stop_on_lift_off,
             _ => return Err(no_variable("Boolean", vr)),
         };
         *f = value;

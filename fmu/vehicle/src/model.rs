@@ -61,6 +61,8 @@ pub struct Parameters {
     pub contact: String,
     /// Largest internal step, s.
     pub dt_max: f64,
+    /// A wheel lift-off (or unloading to P ≤ 0) is an error instead of a warning.
+    pub stop_on_lift_off: bool,
 }
 
 impl Default for Parameters {
@@ -81,6 +83,7 @@ impl Default for Parameters {
             buffeting: true,
             contact: "displacement".into(),
             dt_max: 1e-3,
+            stop_on_lift_off: false,
         }
     }
 }
@@ -226,6 +229,15 @@ pub struct Model {
 
 fn fail(message: String) -> UnitError {
     UnitError::new(message)
+}
+
+fn non_finite(t: f64, car: usize, kind: &str, dof: usize, value: f64) -> UnitError {
+    fail(format!(
+        "vehicle: non-finite state at t = {t} s: car {}, {kind} of DOF {} = {value}; the integration \
+         diverged (inputs beyond the model's range, or dt_max too coarse)",
+        car + 1,
+        dof + 1
+    ))
 }
 
 fn resolve(path: &str, env: &Environment) -> PathBuf {
@@ -493,6 +505,28 @@ impl Model {
     /// Warnings collected since the last call.
     pub fn take_events(&mut self) -> Vec<String> {
         std::mem::take(&mut self.events)
+    }
+
+    /// The first NaN or infinite displacement, velocity or acceleration, as an error naming the car
+    /// and the degree of freedom.
+    pub fn check_state(&self) -> UnitResult<()> {
+        let kinds = ["displacement", "velocity", "acceleration"];
+        let bad = |x: &[f64]| x.iter().position(|v| !v.is_finite()).map(|d| (d, x[d]));
+        for (i, s) in self.state.iter().enumerate() {
+            for (kind, x) in kinds.iter().zip([&s.u, &s.v, &s.a]) {
+                if let Some((d, value)) = bad(x.as_slice()) {
+                    return Err(non_finite(self.time, i, kind, d, value));
+                }
+            }
+        }
+        for (i, f) in self.full.iter().enumerate() {
+            for (kind, x) in kinds.iter().zip(f) {
+                if let Some((d, value)) = bad(x.as_slice()) {
+                    return Err(non_finite(self.time, i, kind, d, value));
+                }
+            }
+        }
+        Ok(())
     }
 
     /// Body displacement of car `i` relative to static equilibrium (y, z, φ, θ, ψ).

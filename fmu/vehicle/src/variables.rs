@@ -31,6 +31,8 @@ pub mod vr {
     pub const WIND_BARRIER: u32 = 15;
     /// Boolean buffeting.
     pub const BUFFETING: u32 = 16;
+    /// Boolean stop_on_lift_off.
+    pub const STOP_ON_LIFT_OFF: u32 = 17;
     /// Inputs `wheelset[k].track.dy` = TRACK + k; dz, rx, vy, vz, wx, sy, sz at +100 each.
     pub const TRACK: u32 = 1000;
     /// Inputs `gangway[j].Fy` = GANGWAY_F + j; Fz at +100.
@@ -111,6 +113,7 @@ pub fn model_info() -> ModelInfo {
         Variable::parameter("contact", vr::CONTACT, Value::String(p.contact.clone()), "Wheel-rail model: displacement (displacement compatibility: the wheelsets follow the rail) or hertz (all 27 DOF free, Hertzian vertical contact with lift-off, linear Kalker creep and lateral contact stiffness)"),
         Variable::parameter("wind_barrier", vr::WIND_BARRIER, Value::Boolean(p.wind_barrier), "Wind barrier on the bridge (selects the aerodynamic coefficients with or without barrier)"),
         Variable::parameter("buffeting", vr::BUFFETING, Value::Boolean(p.buffeting), "Add buffeting (seed eq. 6) from the shared fluctuating wind field to the steady wind (when wind_speed > 0)"),
+        Variable::parameter("stop_on_lift_off", vr::STOP_ON_LIFT_OFF, Value::Boolean(p.stop_on_lift_off), "A wheel lift-off (hertz) or wheel unloading to P <= 0 (displacement) fails fmi2DoStep with its time and wheel, instead of a logged warning and going on"),
     ];
     for r in REAL_PARAMETERS {
         v.push(r.variable(p.real(r.vr).unwrap_or(0.0)));

@@ -456,15 +456,36 @@ fn hertz_static_compression_and_crosswind_lift_off() {
     p.wind_speed = 90.0;
     p.wind_barrier = false;
     p.buffeting = false;
-    let mut v = unit(p, 1.0);
+    let mut v = unit(p.clone(), 1.0);
     let mut p_min = f64::INFINITY;
+    let mut first_event_step = None;
     for s in 1..=1000 {
         v.advance(s as f64 * 1e-3, &log).unwrap();
         for w in &v.model().unwrap().outputs().wheel[..4] {
             p_min = p_min.min(w.p[0].min(w.p[1]));
             assert!(w.p.iter().chain(&w.q).all(|x| x.is_finite()));
         }
+        if first_event_step.is_none() && !log.0.lock().unwrap().is_empty() {
+            first_event_step = Some(s);
+        }
     }
+    // With stop_on_lift_off the same run fails in the step of the first lift-off, naming it.
+    p.stop_on_lift_off = true;
+    let mut stopping = unit(p, 1.0);
+    let first = first_event_step.unwrap();
+    for s in 1..first {
+        stopping.advance(s as f64 * 1e-3, &NoLog).unwrap();
+    }
+    let e = stopping.advance(first as f64 * 1e-3, &NoLog).unwrap_err().message;
+    println!("stop_on_lift_off: {e}");
+    assert!(
+        e.contains("lift-off of the right wheel") && e.contains("stop_on_lift_off"),
+        "{e}"
+    );
+    assert!(
+        e.contains(&log.0.lock().unwrap()[0].replace("vehicle: ", "")),
+        "{e}"
+    );
     let events = log.0.lock().unwrap();
     println!(
         "minimum wheel load {p_min} N; {} warnings, first: {:?}",
@@ -476,6 +497,21 @@ fn hertz_static_compression_and_crosswind_lift_off() {
         events.iter().any(|e| e.contains("lift-off of the right wheel")),
         "{events:?}"
     );
+}
+
+#[test]
+fn a_non_finite_state_fails_the_step_naming_car_and_dof() {
+    let mut p = rigid_perfect();
+    p.n_cars = 2;
+    p.formation = "MT".into();
+    let mut v = unit(p, 1.0);
+    v.advance(1e-3, &NoLog).unwrap();
+    // Finite inputs at the edge of the number range overflow the Newmark update.
+    v.inputs.gangway[0] = [f64::MAX, f64::MAX];
+    let e = v.advance(2e-3, &NoLog).unwrap_err().message;
+    println!("{e}");
+    assert!(e.contains("non-finite state at t = 0.00"), "{e}");
+    assert!(e.contains("car 1") || e.contains("car 2"), "{e}");
 }
 
 #[test]

@@ -589,9 +589,15 @@ impl Model {
                 advance(&mut tau, t_end, &mut f0, &mut f1);
             }
         }
-        if !self.x.iter().all(|v| v.is_finite()) {
+        if let Some(k) = self.x.iter().position(|v| !v.is_finite()) {
+            let n = self.n_modes();
+            let (side, i) = (k / (2 * n), k % (2 * n));
+            let (what, mode) = if i < n { ("y", i + 1) } else { ("dy/dt", i - n + 1) };
             return Err(fail(format!(
-                "the modal state became non-finite at t = {t_end} s"
+                "the modal state became non-finite in the step to t = {t_end} s: {} part, mode {mode}, {what} = {}; \
+                 the loads or inputs are beyond the model's range",
+                ["left", "right"][side.min(1)],
+                self.x[k]
             )));
         }
         self.t = t_end;

@@ -362,7 +362,8 @@ fn bad_parameters_fail_with_a_precise_reason() {
             "surface_density must be > 0",
         ),
         (Box::new(|p| p.mp_point[3] = 21), "mp[4].point = 21"),
-        (Box::new(|p| p.position = 0), "position must be ≥ 1"),
+        (Box::new(|p| p.position = 0), "position must lie in 1 … 15"),
+        (Box::new(|p| p.position = 16), "position must lie in 1 … 15"),
         (Box::new(|p| p.load_dt = 0.01), "load_dt"),
         (Box::new(|p| p.stiffness_y = f64::NAN), "stiffness_y"),
     ];

@@ -9,15 +9,35 @@ use fmi2_export::glue::*;
 use fmi2_export::Unit;
 use libloading::Library;
 
-/// The cdylib cargo built next to this test binary (same invocation, so never stale).
+/// The cdylib in this test binary's profile folder, built once per test binary (`cargo test` of
+/// this package alone does not put it there; `cargo build` is a no-op when it is current).
 pub fn library_path() -> PathBuf {
-    let exe = std::env::current_exe().unwrap();
-    let profile_dir = exe.parent().and_then(|deps| deps.parent()).unwrap();
-    profile_dir.join(format!(
-        "{}windshield{}",
-        std::env::consts::DLL_PREFIX,
-        std::env::consts::DLL_SUFFIX
-    ))
+    static BUILT: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    BUILT
+        .get_or_init(|| {
+            let exe = std::env::current_exe().unwrap();
+            let profile_dir = exe.parent().and_then(|deps| deps.parent()).unwrap();
+            let target_dir = profile_dir.parent().unwrap();
+            let mut cargo =
+                std::process::Command::new(std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into()));
+            cargo
+                .args(["build", "-p", "windshield", "--lib"])
+                .env("CARGO_TARGET_DIR", target_dir)
+                .current_dir(env!("CARGO_MANIFEST_DIR"));
+            if profile_dir.file_name().is_some_and(|n| n == "release") {
+                cargo.arg("--release");
+            }
+            assert!(
+                cargo.status().unwrap().success(),
+                "cargo build -p windshield failed"
+            );
+            profile_dir.join(format!(
+                "{}windshield{}",
+                std::env::consts::DLL_PREFIX,
+                std::env::consts::DLL_SUFFIX
+            ))
+        })
+        .clone()
 }
 
 /// The crate's resources folder.
