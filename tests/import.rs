@@ -258,3 +258,27 @@ fn bad_units_give_clear_errors() {
         "{err}"
     );
 }
+
+#[test]
+fn a_truncated_archive_is_refused_with_a_clear_error() {
+    let dir = common::scratch("truncated-units");
+    let whole = std::fs::read(&common::oscillator().1).unwrap();
+    // Cut in the middle of the entries, just before the end-of-central-directory record, and by one byte.
+    for (name, keep) in [
+        ("half", whole.len() / 2),
+        ("no-end-record", whole.len() - 22),
+        ("one-byte-short", whole.len() - 1),
+        ("empty", 0),
+    ] {
+        let path = dir.join(format!("{name}.fmu"));
+        std::fs::write(&path, &whole[..keep]).unwrap();
+        let err = open_err(&path);
+        let text = err.to_string();
+        println!("{name}: {text}");
+        assert!(text.contains(&format!("{name}.fmu")), "{name}: {text}");
+        assert!(
+            matches!(err, ImportError::Zip { .. } | ImportError::Io { .. }),
+            "{name}: expected an archive error, got {err:?}"
+        );
+    }
+}

@@ -1823,6 +1823,11 @@ const RSS_BOUND_KIB: u64 = 4 * 1024;
 #[test]
 fn resident_memory_is_flat_across_cycles() {
     let _guard = serial();
+    // The 10 000 cycles by hand: RAILCOSIM_RSS_CYCLES=10000 (CI runs RSS_CYCLES).
+    let cycles: usize = std::env::var("RAILCOSIM_RSS_CYCLES")
+        .ok()
+        .and_then(|c| c.parse().ok())
+        .unwrap_or(RSS_CYCLES);
     let mut report = Vec::new();
     for u in units() {
         let b = Binding::load(&u.library()).unwrap();
@@ -1831,16 +1836,16 @@ fn resident_memory_is_flat_across_cycles() {
             cycle(u, &b, CYCLE_STEPS);
         }
         let before = vm_rss_kib();
-        for n in 0..RSS_CYCLES {
+        for n in 0..cycles {
             cycle(u, &b, CYCLE_STEPS);
-            if std::env::var_os("RAILCOSIM_RSS_TRACE").is_some() && n % 50 == 0 {
+            if std::env::var_os("RAILCOSIM_RSS_TRACE").is_some() && n % (cycles / 6).max(1) == 0 {
                 println!("{}: cycle {n}: VmRSS {} KiB", u.id, vm_rss_kib());
             }
         }
         let after = vm_rss_kib();
         let growth = after.saturating_sub(before);
         let line = format!(
-            "{}: VmRSS {before} KiB after {RSS_WARMUP} cycles, {after} KiB after {RSS_CYCLES} more: +{growth} KiB ({:.1} s)",
+            "{}: VmRSS {before} KiB after {RSS_WARMUP} cycles, {after} KiB after {cycles} more: +{growth} KiB ({:.1} s)",
             u.id,
             began.elapsed().as_secs_f64()
         );
