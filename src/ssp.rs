@@ -331,9 +331,9 @@ fn percent_decode(text: &str) -> String {
     let mut out = Vec::with_capacity(bytes.len());
     let mut i = 0;
     while i < bytes.len() {
-        if bytes[i] == b'%' && i + 2 < bytes.len() {
-            if let Ok(b) = u8::from_str_radix(&text[i + 1..i + 3], 16) {
-                out.push(b);
+        if let (b'%', Some(&[hi, lo])) = (bytes[i], bytes.get(i + 1..i + 3)) {
+            if let (Some(hi), Some(lo)) = (hex_digit(hi), hex_digit(lo)) {
+                out.push(hi << 4 | lo);
                 i += 3;
                 continue;
             }
@@ -342,6 +342,11 @@ fn percent_decode(text: &str) -> String {
         i += 1;
     }
     String::from_utf8_lossy(&out).into_owned()
+}
+
+/// The value of one hexadecimal digit.
+fn hex_digit(b: u8) -> Option<u8> {
+    char::from(b).to_digit(16).and_then(|d| u8::try_from(d).ok())
 }
 
 fn escape(text: &str) -> String {
@@ -651,5 +656,16 @@ mod tests {
             .map(|e| e.to_string())
             .unwrap_or_default();
         assert!(err.contains("malformed XML"), "{err}");
+    }
+
+    #[test]
+    fn percent_decoding_never_splits_a_character() {
+        // Found by the ssp fuzz target: a '%' followed by a multi-byte character sliced the text
+        // inside that character and panicked.
+        assert_eq!(percent_decode("/units/b%2ɜ.fmu"), "/units/b%2ɜ.fmu");
+        assert_eq!(percent_decode("%ɜ"), "%ɜ");
+        assert_eq!(percent_decode("b%20c%2F%41"), "b c/A");
+        assert_eq!(percent_decode("%+1%4"), "%+1%4");
+        assert_eq!(percent_decode("%e2%82%ac%"), "€%");
     }
 }
