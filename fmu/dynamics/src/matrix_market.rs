@@ -6,6 +6,9 @@ use std::fmt::Write as _;
 
 use crate::banded::SymBand;
 
+/// The most values the banded storage of a parsed matrix may hold (n × (band + 1); 2^26, 512 MiB).
+pub const MAX_STORED_VALUES: usize = 1 << 26;
+
 /// Parse a Matrix Market text into a banded symmetric matrix; `what` names the source in errors.
 pub fn parse(text: &str, what: &str) -> Result<SymBand, String> {
     let mut lines = text.lines().enumerate();
@@ -108,6 +111,12 @@ pub fn parse(text: &str, what: &str) -> Result<SymBand, String> {
         }
     }
     let band = entries.keys().map(|&(i, j)| i - j).max().unwrap_or(0);
+    let stored = n.checked_mul(band + 1).filter(|&v| v <= MAX_STORED_VALUES);
+    if stored.is_none() {
+        return Err(format!(
+            "{what}: a {n} × {n} matrix of half-bandwidth {band} needs more than {MAX_STORED_VALUES} stored values"
+        ));
+    }
     let mut m = SymBand::zeros(n, band);
     for ((i, j), v) in entries {
         m.add(i, j, v);
@@ -190,5 +199,29 @@ mod tests {
         )
         .unwrap_err();
         assert!(e.contains("f:3"), "{e}");
+    }
+
+    #[test]
+    fn huge_sizes_are_refused_before_allocating() {
+        // Found by the matrix_market fuzz target: the size line alone made the parser allocate
+        // n × (band + 1) values (~800 GB here) and abort.
+        let e = parse(
+            "%%MatrixMarket matrix coordinate real symmetric\n99999999999 99999999999 0\n",
+            "f",
+        )
+        .unwrap_err();
+        assert!(e.contains("stored values"), "{e}");
+        let e = parse(
+            "%%MatrixMarket matrix coordinate real symmetric\n200000 200000 1\n200000 1 1\n",
+            "f",
+        )
+        .unwrap_err();
+        assert!(e.contains("half-bandwidth 199999"), "{e}");
+        let e = parse(
+            "%%MatrixMarket matrix coordinate real symmetric\n18446744073709551615 18446744073709551615 1\n18446744073709551615 1 1\n",
+            "f",
+        )
+        .unwrap_err();
+        assert!(e.contains("stored values"), "{e}");
     }
 }
