@@ -37,6 +37,7 @@ fn bench(c: &mut Criterion) {
     );
     for (name, mut algorithm) in [
         ("jacobi", Box::new(Jacobi::default()) as Box<dyn Algorithm>),
+        ("jacobi on 2 threads", Box::new(Jacobi::with_threads(2))),
         ("gauss-seidel", Box::new(GaussSeidel::default())),
     ] {
         let mut coupled = Coupled::instantiate(&resolved, false).unwrap();

@@ -215,9 +215,7 @@ pub fn run(args: &RunArgs) -> Result<(), String> {
         .map_err(|e| e.to_string())?
         .order;
     let mut algorithm: Box<dyn Algorithm> = match args.algorithm {
-        AlgorithmName::Jacobi => Box::new(Jacobi {
-            threads: args.threads,
-        }),
+        AlgorithmName::Jacobi => Box::new(Jacobi::with_threads(args.threads)),
         AlgorithmName::GaussSeidel => Box::new(GaussSeidel { order: indices }),
         AlgorithmName::Iterative => Box::new(Iterative::new(IterativeOptions {
             atol: args.atol,

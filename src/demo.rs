@@ -108,7 +108,7 @@ pub fn windshield_seed(options: &DemoOptions) -> Result<DemoReport, String> {
     let started = Instant::now();
     run(
         &resolved,
-        &mut Jacobi { threads: 0 },
+        &mut Jacobi::default(),
         &settings,
         &mut recorder,
         &mut |_, _| {},

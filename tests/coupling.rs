@@ -206,8 +206,8 @@ fn jacobi_and_gauss_seidel_converge_at_first_order() {
 fn parallel_jacobi_equals_sequential_jacobi() {
     let (left, right) = two_masses();
     let system = split_system(&left, &right, false);
-    let a = simulate(&system, &mut Jacobi { threads: 0 }, 0.5, 1e-3).unwrap();
-    let b = simulate(&system, &mut Jacobi { threads: 2 }, 0.5, 1e-3).unwrap();
+    let a = simulate(&system, &mut Jacobi::default(), 0.5, 1e-3).unwrap();
+    let b = simulate(&system, &mut Jacobi::with_threads(2), 0.5, 1e-3).unwrap();
     assert_eq!(a.rows, b.rows);
 }
 

@@ -1,13 +1,25 @@
 //! Jacobi coupling: every unit steps from the values of the previous communication point, optionally
-//! in parallel threads.
+//! in parallel on a pool of threads kept for the whole run.
+
+use std::sync::Arc;
+
+use rayon::prelude::*;
 
 use super::{Algorithm, Coupled, RunError, StepStats};
 
 /// Jacobi (parallel-in-time-step) coupling.
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone, Default)]
 pub struct Jacobi {
     /// Threads to step the units in (0 or 1: sequentially).
     pub threads: usize,
+    pool: Option<Arc<rayon::ThreadPool>>,
+}
+
+impl Jacobi {
+    /// Jacobi coupling stepping the units on `threads` threads (0 or 1: sequentially).
+    pub fn with_threads(threads: usize) -> Jacobi {
+        Jacobi { threads, pool: None }
+    }
 }
 
 impl Algorithm for Jacobi {
@@ -15,40 +27,40 @@ impl Algorithm for Jacobi {
         "jacobi"
     }
 
+    fn prepare(&mut self, coupled: &mut Coupled) -> Result<(), RunError> {
+        let threads = self.threads.min(coupled.slots.len());
+        self.pool = if threads > 1 {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .thread_name(|i| format!("railcosim-jacobi-{i}"))
+                .build()
+                .map_err(|e| RunError::Settings(format!("cannot start {threads} stepping threads: {e}")))?;
+            Some(Arc::new(pool))
+        } else {
+            None
+        };
+        Ok(())
+    }
+
     fn step(&mut self, coupled: &mut Coupled, t: f64, h: f64) -> Result<StepStats, RunError> {
         for u in 0..coupled.slots.len() {
             coupled.gather(u);
         }
-        let threads = self.threads.min(coupled.slots.len());
-        if threads <= 1 {
-            for slot in &mut coupled.slots {
-                slot.advance(t, h, true).map_err(|e| RunError::unit(t, e))?;
+        match &self.pool {
+            None => {
+                for slot in &mut coupled.slots {
+                    slot.advance(t, h, true).map_err(|e| RunError::unit(t, e))?;
+                }
             }
-        } else {
-            let chunk = coupled.slots.len().div_ceil(threads);
-            let results: Vec<Result<(), RunError>> = std::thread::scope(|scope| {
-                let handles: Vec<_> = coupled
-                    .slots
-                    .chunks_mut(chunk)
-                    .map(|slots| {
-                        scope.spawn(move || {
-                            for slot in slots {
-                                slot.advance(t, h, true).map_err(|e| RunError::unit(t, e))?;
-                            }
-                            Ok(())
-                        })
+            Some(pool) => {
+                let chunk = coupled.slots.len().div_ceil(pool.current_num_threads());
+                pool.install(|| {
+                    coupled.slots.par_chunks_mut(chunk).try_for_each(|slots| {
+                        slots
+                            .iter_mut()
+                            .try_for_each(|slot| slot.advance(t, h, true).map_err(|e| RunError::unit(t, e)))
                     })
-                    .collect();
-                handles
-                    .into_iter()
-                    .map(|h| {
-                        h.join()
-                            .unwrap_or_else(|_| Err(RunError::Settings("a stepping thread panicked".into())))
-                    })
-                    .collect()
-            });
-            for r in results {
-                r?;
+                })?;
             }
         }
         Ok(StepStats {
