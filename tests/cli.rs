@@ -3,25 +3,9 @@
 
 mod common;
 
-use std::process::{Command, Output};
-
 use railcosim::system::System;
 
-fn railcosim(args: &[&str]) -> Output {
-    Command::new(common::railcosim_bin()).args(args).output().unwrap()
-}
-
-fn one_error_line(out: &Output) -> String {
-    assert!(!out.status.success(), "expected a failure");
-    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
-    assert!(
-        !stderr.contains("panicked") && !stderr.contains("RUST_BACKTRACE"),
-        "{stderr}"
-    );
-    let lines: Vec<&str> = stderr.lines().filter(|l| l.starts_with("error: ")).collect();
-    assert_eq!(lines.len(), 1, "{stderr}");
-    lines[0].to_string()
-}
+use common::{error_line as one_error_line, railcosim};
 
 #[test]
 fn info_shows_the_variable_table() {

@@ -6,18 +6,12 @@
 mod common;
 
 use std::path::Path;
-use std::process::{Command, Output};
+use std::process::Output;
 
 use railcosim::report::table::ResultTable;
 use railcosim::system::System;
 
-fn railcosim(args: &[&str]) -> Output {
-    Command::new(common::railcosim_bin()).args(args).output().unwrap()
-}
-
-fn stderr(out: &Output) -> String {
-    String::from_utf8_lossy(&out.stderr).into_owned()
-}
+use common::{error_line, railcosim, stderr};
 
 fn run_nan_unit(dir: &Path, extra: &[&str]) -> (Output, ResultTable) {
     let csv = dir.join("out.csv");
@@ -46,9 +40,8 @@ fn a_nan_output_with_fmi2ok_stops_the_run_at_its_time() {
         let dir = common::scratch(&format!("fault-nan-stop-{isolate}"));
         let extra: &[&str] = if isolate { &["--isolate"] } else { &[] };
         let (out, table) = run_nan_unit(&dir, extra);
-        let text = stderr(&out);
-        assert_eq!(out.status.code(), Some(1), "{text}");
-        let line = text.lines().find(|l| l.starts_with("error: ")).unwrap();
+        assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+        let line = error_line(&out);
         assert!(line.contains("faulty.x = NaN (not finite)"), "{line}");
         let x = &table.get("faulty.x").unwrap().values;
         // The row where the value appeared is recorded, and the message names its time.
@@ -125,9 +118,8 @@ fn a_diverging_iteration_stops_the_run_or_is_stepped_explicitly() {
         csv.to_str().unwrap(),
     ];
     let out = railcosim(&base);
-    let text = stderr(&out);
-    assert_eq!(out.status.code(), Some(1), "{text}");
-    let line = text.lines().find(|l| l.starts_with("error: ")).unwrap();
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    let line = error_line(&out);
     assert!(
         line.contains("at t = 0 s: the coupling iteration diverges"),
         "{line}"

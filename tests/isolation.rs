@@ -15,22 +15,7 @@ use railcosim::fmi2::{Fmi2Error, Fmu, State};
 use railcosim::report::table::ResultTable;
 use railcosim::system::System;
 
-fn railcosim(args: &[&str]) -> Output {
-    Command::new(common::railcosim_bin()).args(args).output().unwrap()
-}
-
-fn stderr(out: &Output) -> String {
-    String::from_utf8_lossy(&out.stderr).into_owned()
-}
-
-/// The one `error:` line of a failed run (no panic, no second error line).
-fn error_line(out: &Output) -> String {
-    let text = stderr(out);
-    assert!(!text.contains("panicked"), "{text}");
-    let lines: Vec<&str> = text.lines().filter(|l| l.starts_with("error: ")).collect();
-    assert_eq!(lines.len(), 1, "expected one error line:\n{text}");
-    lines[0].to_string()
-}
+use common::{error_line, railcosim, stderr};
 
 /// The process id in `unit "…" (process N)`.
 fn process_id(line: &str) -> u32 {

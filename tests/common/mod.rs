@@ -143,6 +143,29 @@ pub fn railcosim_bin() -> PathBuf {
     PathBuf::from(env!("CARGO_BIN_EXE_railcosim"))
 }
 
+/// Runs `railcosim` with `args` and waits for it.
+pub fn railcosim(args: &[&str]) -> std::process::Output {
+    Command::new(railcosim_bin()).args(args).output().unwrap()
+}
+
+/// What a finished command wrote to stderr.
+pub fn stderr(out: &std::process::Output) -> String {
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
+/// The one `error:` line of a failed run (a failure exit, no panic, no second error line).
+pub fn error_line(out: &std::process::Output) -> String {
+    let text = stderr(out);
+    assert!(!out.status.success(), "expected a failure:\n{text}");
+    assert!(
+        !text.contains("panicked") && !text.contains("RUST_BACKTRACE"),
+        "{text}"
+    );
+    let lines: Vec<&str> = text.lines().filter(|l| l.starts_with("error: ")).collect();
+    assert_eq!(lines.len(), 1, "expected one error line:\n{text}");
+    lines[0].to_string()
+}
+
 /// The faulty C unit (`tests/fixtures/faulty.c`, compiled with gcc) as an unpacked FMU folder, built
 /// once per test binary. Its parameter `mode` picks what `fmi2DoStep` does from `t >= fault_time`
 /// (0.5 s by default): 0 fine, 1 fmi2Error, 2 fmi2Fatal, 3 segfault, 4 abort, 5 exit(3), 6 NaN
