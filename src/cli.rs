@@ -135,7 +135,8 @@ fn load_system(path: &Path) -> Result<(System, Option<railcosim::fmi2::DefaultEx
     let is_unit = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("fmu"))
         || (path.is_dir() && path.join("modelDescription.xml").is_file());
     if is_unit {
-        let fmu = Fmu::open(path).map_err(|e| error_chain(&e))?;
+        // Only the description is needed here; the run opens (and, unless isolated, loads) the unit.
+        let fmu = Fmu::open_unloaded(path).map_err(|e| error_chain(&e))?;
         let md = fmu.description();
         let name = md.co_simulation.model_identifier.clone();
         let system = System::builder(&name)
@@ -177,7 +178,12 @@ pub fn run(args: &RunArgs) -> Result<(), String> {
             railcosim::fmi2::Value::String(value.trim().to_string()),
         ));
     }
-    let resolved = system.resolve().map_err(|e| error_chain(&e))?;
+    let resolved = if args.isolate {
+        system.resolve_isolated()
+    } else {
+        system.resolve()
+    }
+    .map_err(|e| error_chain(&e))?;
     if let Some(seconds) = args.unit_timeout {
         let timeout = Duration::try_from_secs_f64(seconds)
             .ok()

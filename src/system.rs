@@ -197,6 +197,16 @@ impl System {
     /// Opens every component's unit (each distinct source once) and checks the parameters and
     /// connections against the descriptions.
     pub fn resolve(&self) -> Result<Resolved, SystemError> {
+        self.resolve_with(true)
+    }
+
+    /// [`System::resolve`] for isolated runs: the units' binaries are not loaded into this process
+    /// ([`Fmu::open_unloaded`]), so one that crashes while loading fails in its own process.
+    pub fn resolve_isolated(&self) -> Result<Resolved, SystemError> {
+        self.resolve_with(false)
+    }
+
+    fn resolve_with(&self, load: bool) -> Result<Resolved, SystemError> {
         self.check_names()?;
         let mut opened: HashMap<PathBuf, Fmu> = HashMap::new();
         let mut components = Vec::new();
@@ -205,7 +215,12 @@ impl System {
             let fmu = match opened.get(&key) {
                 Some(f) => f.clone(),
                 None => {
-                    let f = Fmu::open(&c.source).map_err(|source| SystemError::Import {
+                    let opened_fmu = if load {
+                        Fmu::open(&c.source)
+                    } else {
+                        Fmu::open_unloaded(&c.source)
+                    };
+                    let f = opened_fmu.map_err(|source| SystemError::Import {
                         file: self.origin.clone(),
                         component: c.name.clone(),
                         source: Box::new(source),

@@ -539,3 +539,39 @@ fn round_trip_cost_per_call() {
     );
     assert!(extra < 1e-3, "a round trip takes {extra} s");
 }
+
+#[test]
+fn a_unit_crashing_while_loading_is_reported_when_isolated() {
+    let dir = common::scratch("isolation-load-crash");
+    let folder = common::faulty_crashing_on_load();
+    let csv = dir.join("out.csv");
+    let args = |isolate: bool| {
+        let mut a = vec![
+            "run",
+            folder.to_str().unwrap(),
+            "--stop",
+            "0.1",
+            "--step",
+            "0.01",
+            "-q",
+            "-o",
+            csv.to_str().unwrap(),
+        ];
+        if isolate {
+            a.push("--isolate");
+        }
+        a
+    };
+    // In process the master loads the library and dies with it.
+    let out = railcosim(&args(false));
+    assert_eq!(out.status.signal(), Some(11), "{}", stderr(&out));
+    // Isolated, only the unit's process loads it; the master says so and exits normally.
+    let out = railcosim(&args(true));
+    let line = error_line(&out);
+    assert_eq!(out.status.code(), Some(1), "{line}");
+    assert!(
+        line.contains("died in fmi2Instantiate: killed by signal 11 (SIGSEGV)")
+            && line.contains("while opening the unit"),
+        "{line}"
+    );
+}

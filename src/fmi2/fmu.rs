@@ -27,7 +27,8 @@ const LIBRARY_SUFFIX: &str = std::env::consts::DLL_SUFFIX;
 struct Inner {
     // Field order: the binding is dropped before the files (the library lives in the folder).
     description: Arc<ModelDescription>,
-    binding: Arc<Binding>,
+    /// `None` when opened for isolated instances only (the binary is loaded in their processes).
+    binding: Option<Arc<Binding>>,
     files: UnpackedFmu,
 }
 
@@ -52,10 +53,31 @@ impl Fmu {
         Ok(Fmu {
             inner: Arc::new(Inner {
                 description: Arc::new(description),
-                binding: Arc::new(binding),
+                binding: Some(Arc::new(binding)),
                 files,
             }),
         })
+    }
+
+    /// Opens a unit for isolated instances only ([`Fmu::instantiate_isolated`]): unpacked and its
+    /// description read, the binary's presence checked, but the binary is not loaded into this
+    /// process, so a library that crashes while loading cannot take the caller down.
+    pub fn open_unloaded(path: impl AsRef<Path>) -> Result<Fmu, ImportError> {
+        let files = archive::open(path.as_ref(), &ArchiveLimits::default())?;
+        let description = read_description(&files)?;
+        binary_path(&files, &description)?;
+        Ok(Fmu {
+            inner: Arc::new(Inner {
+                description: Arc::new(description),
+                binding: None,
+                files,
+            }),
+        })
+    }
+
+    /// Whether the binary is loaded in this process (false after [`Fmu::open_unloaded`]).
+    pub fn is_loaded(&self) -> bool {
+        self.inner.binding.is_some()
     }
 
     /// The unit's validated model description.
@@ -68,9 +90,9 @@ impl Fmu {
         Arc::clone(&self.inner.description)
     }
 
-    /// The loaded binary, shared.
-    pub(crate) fn binding(&self) -> Arc<Binding> {
-        Arc::clone(&self.inner.binding)
+    /// The loaded binary, shared (`None` after [`Fmu::open_unloaded`]).
+    pub(crate) fn binding(&self) -> Option<Arc<Binding>> {
+        self.inner.binding.clone()
     }
 
     /// The folder the unit's files are in.
@@ -112,6 +134,12 @@ pub fn read_description(files: &UnpackedFmu) -> Result<ModelDescription, ImportE
 
 /// Loads `binaries/<platform>/<modelIdentifier><suffix>` and checks it is an FMI 2.0 binary.
 fn load_binary(files: &UnpackedFmu, description: &ModelDescription) -> Result<Binding, ImportError> {
+    let library = binary_path(files, description)?;
+    check_binding(Binding::load(&library)?, files, description)
+}
+
+/// Where the binary for this platform is, or why it is missing.
+fn binary_path(files: &UnpackedFmu, description: &ModelDescription) -> Result<PathBuf, ImportError> {
     let identifier = &description.co_simulation.model_identifier;
     let relative = Path::new("binaries")
         .join(PLATFORM)
@@ -133,7 +161,15 @@ fn load_binary(files: &UnpackedFmu, description: &ModelDescription) -> Result<Bi
             available,
         });
     }
-    let binding = Binding::load(&library)?;
+    Ok(library)
+}
+
+/// Checks the loaded `binding` is an FMI 2.0 binary for the default types platform.
+fn check_binding(
+    binding: Binding,
+    files: &UnpackedFmu,
+    description: &ModelDescription,
+) -> Result<Binding, ImportError> {
     let version = binding.version();
     if !version.starts_with("2.") {
         return Err(ImportError::Unsupported {

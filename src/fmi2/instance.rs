@@ -120,7 +120,12 @@ impl Fmu {
             .map_err(|_| argument("the resource path contains a NUL byte".into()))?;
         let log = LogContext::new(name);
         let callbacks = Box::new(log.callbacks());
-        let binding = self.binding();
+        let binding = self.binding().ok_or_else(|| {
+            argument(
+                "the unit was opened for isolated instances only (its binary is not loaded in this process)"
+                    .into(),
+            )
+        })?;
         // SAFETY: all pointers are valid NUL-terminated strings / a callback table that outlive the
         // instance (they are kept in it).
         let component = unsafe {

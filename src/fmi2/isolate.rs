@@ -415,10 +415,14 @@ impl Remote {
             Err(e) => {
                 let mut error = self.died(F, &e);
                 if let Fmi2Error::Process { message, .. } = &mut error {
-                    message.push_str(&format!(
-                        " before it said hello (is {} a railcosim binary? {HOST_ENV} names the unit host)",
-                        host.display()
-                    ));
+                    if message.contains("killed by signal") {
+                        message.push_str(" while opening the unit (before it said hello)");
+                    } else {
+                        message.push_str(&format!(
+                            " before it said hello (is {} a railcosim binary? {HOST_ENV} names the unit host)",
+                            host.display()
+                        ));
+                    }
                 }
                 return Err(error);
             }

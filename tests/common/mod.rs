@@ -172,26 +172,37 @@ pub fn error_line(out: &std::process::Output) -> String {
 /// output with fmi2OK, 7 hang; e.g. `railcosim run <folder> --set faulty.mode=6`.
 pub fn faulty() -> &'static PathBuf {
     static CELL: OnceLock<PathBuf> = OnceLock::new();
-    CELL.get_or_init(|| {
-        let fixtures = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures");
-        let folder = Path::new(env!("CARGO_TARGET_TMPDIR"))
-            .join("test-fmu")
-            .join(format!("faulty-{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&folder);
-        let bin = folder.join("binaries").join(railcosim::fmi2::PLATFORM);
-        std::fs::create_dir_all(&bin).unwrap();
-        std::fs::copy(fixtures.join("faulty.xml"), folder.join("modelDescription.xml")).unwrap();
-        let output = Command::new(std::env::var_os("CC").unwrap_or_else(|| "gcc".into()))
-            .args(["-shared", "-fPIC", "-O2", "-Wall", "-Wextra", "-Werror", "-o"])
-            .arg(bin.join(format!("faulty{}", std::env::consts::DLL_SUFFIX)))
-            .arg(fixtures.join("faulty.c"))
-            .output()
-            .unwrap();
-        assert!(
-            output.status.success(),
-            "gcc tests/fixtures/faulty.c failed:\n{}",
-            String::from_utf8_lossy(&output.stderr)
-        );
-        folder
-    })
+    CELL.get_or_init(|| build_faulty("faulty", &[]))
+}
+
+/// The faulty C unit compiled with `-DFAULTY_CRASH_ON_LOAD`: its library segfaults while being loaded.
+pub fn faulty_crashing_on_load() -> &'static PathBuf {
+    static CELL: OnceLock<PathBuf> = OnceLock::new();
+    CELL.get_or_init(|| build_faulty("faulty-load", &["-DFAULTY_CRASH_ON_LOAD"]))
+}
+
+fn build_faulty(variant: &str, defines: &[&str]) -> PathBuf {
+    let fixtures = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures");
+    let folder = Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join("test-fmu")
+        .join(format!("{variant}-{}", std::process::id()))
+        .join("faulty");
+    let _ = std::fs::remove_dir_all(&folder);
+    let bin = folder.join("binaries").join(railcosim::fmi2::PLATFORM);
+    std::fs::create_dir_all(&bin).unwrap();
+    std::fs::copy(fixtures.join("faulty.xml"), folder.join("modelDescription.xml")).unwrap();
+    let output = Command::new(std::env::var_os("CC").unwrap_or_else(|| "gcc".into()))
+        .args(["-shared", "-fPIC", "-O2", "-Wall", "-Wextra", "-Werror"])
+        .args(defines)
+        .arg("-o")
+        .arg(bin.join(format!("faulty{}", std::env::consts::DLL_SUFFIX)))
+        .arg(fixtures.join("faulty.c"))
+        .output()
+        .unwrap();
+    assert!(
+        output.status.success(),
+        "gcc tests/fixtures/faulty.c failed:\n{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    folder
 }
