@@ -69,9 +69,9 @@ enum Command {
     UnitHost {
         /// The unpacked unit's folder.
         folder: PathBuf,
-        /// The master's maximum log level (0 off, 1 error, … 5 trace).
-        #[arg(long, default_value_t = 2)]
-        log_level: u8,
+        /// The master's maximum log level (off, error, warn, info, debug, trace).
+        #[arg(long, default_value = "warn")]
+        log_level: log::LevelFilter,
     },
 }
 

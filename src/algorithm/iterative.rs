@@ -113,6 +113,41 @@ impl Iterative {
         }
         Ok(())
     }
+
+    /// A diverging step: [`RunError::Diverged`], or (continue) one explicit sweep from the first
+    /// guesses after restoring the states.
+    fn diverged(
+        &mut self,
+        coupled: &mut Coupled,
+        t: f64,
+        h: f64,
+        iterations: u32,
+        first: f64,
+        last: f64,
+    ) -> Result<StepStats, RunError> {
+        let error = RunError::Diverged {
+            time: t,
+            iterations,
+            first,
+            last,
+        };
+        if self.options.on_divergence == OnFault::Stop {
+            return Err(error);
+        }
+        log::warn!("{error}");
+        log::warn!("at t = {t} s: taking this step explicitly (one sweep from the values at t)");
+        for slot in &mut coupled.slots {
+            slot.restore().map_err(|e| RunError::unit(t, e))?;
+        }
+        self.guess.clone_from(&self.first_guess);
+        self.sweep(coupled, t, h)?;
+        Ok(StepStats {
+            iterations: iterations + 1,
+            converged: false,
+            residual: last,
+            fell_back: true,
+        })
+    }
 }
 
 impl Algorithm for Iterative {
@@ -249,43 +284,6 @@ impl Algorithm for Iterative {
             converged: false,
             residual,
             fell_back: false,
-        })
-    }
-}
-
-impl Iterative {
-    /// A diverging step: [`RunError::Diverged`], or (continue) one explicit sweep from the first
-    /// guesses after restoring the states.
-    fn diverged(
-        &mut self,
-        coupled: &mut Coupled,
-        t: f64,
-        h: f64,
-        iterations: u32,
-        first: f64,
-        last: f64,
-    ) -> Result<StepStats, RunError> {
-        let error = RunError::Diverged {
-            time: t,
-            iterations,
-            first,
-            last,
-        };
-        if self.options.on_divergence == OnFault::Stop {
-            return Err(error);
-        }
-        log::warn!("{error}");
-        log::warn!("at t = {t} s: taking this step explicitly (one sweep from the values at t)");
-        for slot in &mut coupled.slots {
-            slot.restore().map_err(|e| RunError::unit(t, e))?;
-        }
-        self.guess.clone_from(&self.first_guess);
-        self.sweep(coupled, t, h)?;
-        Ok(StepStats {
-            iterations: iterations + 1,
-            converged: false,
-            residual: last,
-            fell_back: true,
         })
     }
 }

@@ -75,11 +75,6 @@ impl Fmu {
         })
     }
 
-    /// Whether the binary is loaded in this process (false after [`Fmu::open_unloaded`]).
-    pub fn is_loaded(&self) -> bool {
-        self.inner.binding.is_some()
-    }
-
     /// The unit's validated model description.
     pub fn description(&self) -> &ModelDescription {
         &self.inner.description

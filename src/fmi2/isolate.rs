@@ -157,7 +157,7 @@ enum Payload {
 /// An [`Fmi2Error`] on the wire (the instance name and function are the parent's own).
 #[derive(Debug, Serialize, Deserialize)]
 enum WireError {
-    Status { status: i32, message: String },
+    Status { status: Status, message: String },
     State { state: String },
     Argument { message: String },
 }
@@ -165,7 +165,7 @@ enum WireError {
 /// One log record the unit or its host produced during a call.
 #[derive(Debug, Serialize, Deserialize)]
 struct LogLine {
-    level: u8,
+    level: log::Level,
     target: String,
     text: String,
 }
@@ -209,39 +209,6 @@ fn read_frame<T: DeserializeOwned>(stream: &mut impl Read, buffer: &mut Vec<u8>)
     buffer.resize(length, 0);
     stream.read_exact(buffer)?;
     postcard::from_bytes(buffer).map_err(|e| io::Error::new(io::ErrorKind::InvalidData, e))
-}
-
-fn level_number(level: log::LevelFilter) -> u8 {
-    match level {
-        log::LevelFilter::Off => 0,
-        log::LevelFilter::Error => 1,
-        log::LevelFilter::Warn => 2,
-        log::LevelFilter::Info => 3,
-        log::LevelFilter::Debug => 4,
-        log::LevelFilter::Trace => 5,
-    }
-}
-
-fn level_filter(number: u8) -> log::LevelFilter {
-    match number {
-        0 => log::LevelFilter::Off,
-        1 => log::LevelFilter::Error,
-        2 => log::LevelFilter::Warn,
-        3 => log::LevelFilter::Info,
-        4 => log::LevelFilter::Debug,
-        _ => log::LevelFilter::Trace,
-    }
-}
-
-fn status_number(status: Status) -> i32 {
-    match status {
-        Status::Ok => 0,
-        Status::Warning => 1,
-        Status::Discard => 2,
-        Status::Error => 3,
-        Status::Fatal => 4,
-        Status::Pending => 5,
-    }
 }
 
 /// The static name of a state as the child's [`Fmi2Error::State`] spelled it.
@@ -332,7 +299,7 @@ impl Fmu {
             .arg(HOST_SUBCOMMAND)
             .arg(self.root())
             .arg("--log-level")
-            .arg(level_number(log::max_level()).to_string())
+            .arg(log::max_level().to_string())
             .stdin(Stdio::from(OwnedFd::from(theirs)))
             .stdout(Stdio::from(io::stderr()))
             .stderr(Stdio::inherit())
@@ -526,7 +493,7 @@ impl Remote {
             WireError::Status { status, message } => Fmi2Error::Status {
                 instance: self.name.clone(),
                 function,
-                status: Status::from_c(status),
+                status,
                 message,
             },
             WireError::State { state } => Fmi2Error::State {
@@ -736,17 +703,10 @@ impl Drop for Remote {
 /// Logs the records a call produced in the unit's process, as if they had been logged here.
 fn replay(lines: &[LogLine]) {
     for line in lines {
-        let level = match line.level {
-            1 => log::Level::Error,
-            2 => log::Level::Warn,
-            3 => log::Level::Info,
-            4 => log::Level::Debug,
-            _ => log::Level::Trace,
-        };
-        if level <= log::max_level() {
+        if line.level <= log::max_level() {
             log::logger().log(
                 &log::Record::builder()
-                    .level(level)
+                    .level(line.level)
                     .target(&line.target)
                     .args(format_args!("{}", line.text))
                     .build(),
@@ -778,7 +738,7 @@ impl log::Log for Capture {
         if self.enabled(record.metadata()) {
             if let Ok(mut lines) = self.lines.lock() {
                 lines.push(LogLine {
-                    level: level_number(record.level().to_level_filter()),
+                    level: record.level(),
                     target: record.target().to_string(),
                     text: record.args().to_string(),
                 });
@@ -795,11 +755,11 @@ static CAPTURE: Capture = Capture {
 
 /// The unit's process (`railcosim unit-host <folder>`): opens the unpacked unit in `folder` and serves
 /// one instance over the socket on stdin until it is freed or the socket closes; `log_level` is the
-/// master's maximum log level (0 off … 5 trace).
-pub fn serve(folder: &Path, log_level: u8) -> Result<(), String> {
+/// master's maximum log level.
+pub fn serve(folder: &Path, log_level: log::LevelFilter) -> Result<(), String> {
     // Installing fails only if a logger exists, which this process never has.
     let _ = log::set_logger(&CAPTURE);
-    log::set_max_level(level_filter(log_level));
+    log::set_max_level(log_level);
     // Ctrl-C at a terminal reaches the whole process group: the master then stops the run at the next
     // communication point and frees this unit, so the host itself ignores it.
     if let Err(e) = ctrlc::set_handler(|| {}) {
@@ -849,10 +809,7 @@ pub fn serve(folder: &Path, log_level: u8) -> Result<(), String> {
 
 fn wire(error: Fmi2Error) -> WireError {
     match error {
-        Fmi2Error::Status { status, message, .. } => WireError::Status {
-            status: status_number(status),
-            message,
-        },
+        Fmi2Error::Status { status, message, .. } => WireError::Status { status, message },
         Fmi2Error::State { state, .. } => WireError::State {
             state: state.to_string(),
         },

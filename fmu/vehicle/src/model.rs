@@ -511,18 +511,15 @@ impl Model {
     /// and the degree of freedom.
     pub fn check_state(&self) -> UnitResult<()> {
         let kinds = ["displacement", "velocity", "acceleration"];
-        let bad = |x: &[f64]| x.iter().position(|v| !v.is_finite()).map(|d| (d, x[d]));
-        for (i, s) in self.state.iter().enumerate() {
-            for (kind, x) in kinds.iter().zip([&s.u, &s.v, &s.a]) {
-                if let Some((d, value)) = bad(x.as_slice()) {
-                    return Err(non_finite(self.time, i, kind, d, value));
-                }
-            }
-        }
-        for (i, f) in self.full.iter().enumerate() {
-            for (kind, x) in kinds.iter().zip(f) {
-                if let Some((d, value)) = bad(x.as_slice()) {
-                    return Err(non_finite(self.time, i, kind, d, value));
+        let reduced = self
+            .state
+            .iter()
+            .map(|s| [s.u.as_slice(), s.v.as_slice(), s.a.as_slice()]);
+        let full = self.full.iter().map(|f| f.each_ref().map(|x| x.as_slice()));
+        for (i, xs) in reduced.enumerate().chain(full.enumerate()) {
+            for (kind, x) in kinds.iter().zip(xs) {
+                if let Some(d) = x.iter().position(|v| !v.is_finite()) {
+                    return Err(non_finite(self.time, i, kind, d, x[d]));
                 }
             }
         }
