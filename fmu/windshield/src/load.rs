@@ -623,4 +623,37 @@ mod tests {
             / data.modes[0].modal_mass_kg;
         assert!((ma - expected).abs() < 0.1 * expected.abs(), "{ma} vs {expected}");
     }
+
+    /// Equally spaced samples (decimal times n·5e-5) take locate's uniform fast path with dt = span/(n−1),
+    /// one sample moved by 1e-6·dt does not, and both locate like the partition point (the definition).
+    #[test]
+    fn equally_spaced_samples_are_recognised_as_uniform() {
+        let data = default_data();
+        let proj = Projection::new(&data, 1, 0.24);
+        let record = |shift: f64| {
+            let mut text = String::from("time,a\nside,left\ns_m,0.1\nh_m,1\n");
+            for n in 0..2000 {
+                let t = n as f64 * 5e-5 + if n == 700 { shift * 5e-5 } else { 0.0 };
+                text.push_str(&format!("{t},{}\n", n % 3));
+            }
+            let rec = PressureRecord::parse(&text, "p.csv").unwrap();
+            SampledLoad::from_record(&rec, &data, &proj, surface(), false, "p.csv").unwrap()
+        };
+        let uniform = record(0.0);
+        let dt = uniform.uniform_dt.unwrap(); // equally spaced samples are uniform
+                                              // span/(n − 1) = 1999·5e-5/1999 up to the rounding of the decimal times.
+        assert!((dt - 5e-5).abs() < 1e-18, "dt = {dt:e}");
+        assert_eq!(
+            record(1e-6).uniform_dt,
+            None,
+            "one sample off the grid by 1e-6·dt"
+        );
+        for load in [uniform, record(1e-6)] {
+            for m in -3..8003 {
+                let t = m as f64 * 1.25e-5;
+                let expected = load.times.partition_point(|&x| x <= t);
+                assert_eq!(load.locate(t), expected, "t = {t}");
+            }
+        }
+    }
 }
