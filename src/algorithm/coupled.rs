@@ -386,14 +386,6 @@ impl Coupled {
         }
     }
 
-    /// Sets all connected inputs from one vector in [`Coupled::inputs`] order.
-    pub fn set_inputs(&mut self, values: &[f64]) {
-        let mut at = 0;
-        for s in &mut self.slots {
-            at += s.inputs.set_values(values.get(at..).unwrap_or(&[]));
-        }
-    }
-
     /// Terminates every instance that can be terminated.
     pub fn terminate(&mut self) -> Result<(), RunError> {
         let t = self.time;
