@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="bridge" guid="{dd99cc09-f52b-506e-aa5a-f2aefaa8454a}" description="Multi-span simply supported box-girder bridge on piers: 3-D Euler-Bernoulli beam FE, Rayleigh damping, Newmark-beta or mode superposition, moving wheelset loads and deck wind (seed 001)" version="0.1.0" generationTool="railcosim fmi2-export" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="bridge" guid="{f0b4fd9c-0652-52b0-9f5c-7af306dec504}" description="Multi-span simply supported box-girder bridge on piers: 3-D Euler-Bernoulli beam FE, Rayleigh damping, Newmark-beta or mode superposition, moving wheelset loads and deck wind (seed 001)" version="0.1.0" generationTool="railcosim fmi2-export" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="bridge" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -29,6 +29,9 @@
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
     </Unit>
     <Unit name="1/rad">
       <BaseUnit rad="-1"/>
@@ -3368,330 +3371,1098 @@
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 826 -->
-    <ScalarVariable name="span[1].mid.dy" valueReference="3001" description="Lateral displacement of the deck centroid at midspan of span 1 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[1].ay" valueReference="4001" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 827 -->
-    <ScalarVariable name="span[2].mid.dy" valueReference="3002" description="Lateral displacement of the deck centroid at midspan of span 2 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[2].ay" valueReference="4002" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 828 -->
-    <ScalarVariable name="span[3].mid.dy" valueReference="3003" description="Lateral displacement of the deck centroid at midspan of span 3 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[3].ay" valueReference="4003" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 829 -->
-    <ScalarVariable name="span[4].mid.dy" valueReference="3004" description="Lateral displacement of the deck centroid at midspan of span 4 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[4].ay" valueReference="4004" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 830 -->
-    <ScalarVariable name="span[5].mid.dy" valueReference="3005" description="Lateral displacement of the deck centroid at midspan of span 5 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[5].ay" valueReference="4005" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 831 -->
-    <ScalarVariable name="span[6].mid.dy" valueReference="3006" description="Lateral displacement of the deck centroid at midspan of span 6 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[6].ay" valueReference="4006" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 832 -->
-    <ScalarVariable name="span[7].mid.dy" valueReference="3007" description="Lateral displacement of the deck centroid at midspan of span 7 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[7].ay" valueReference="4007" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 833 -->
-    <ScalarVariable name="span[8].mid.dy" valueReference="3008" description="Lateral displacement of the deck centroid at midspan of span 8 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[8].ay" valueReference="4008" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 834 -->
-    <ScalarVariable name="span[9].mid.dy" valueReference="3009" description="Lateral displacement of the deck centroid at midspan of span 9 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[9].ay" valueReference="4009" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 835 -->
-    <ScalarVariable name="span[10].mid.dy" valueReference="3010" description="Lateral displacement of the deck centroid at midspan of span 10 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[10].ay" valueReference="4010" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 836 -->
-    <ScalarVariable name="span[11].mid.dy" valueReference="3011" description="Lateral displacement of the deck centroid at midspan of span 11 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[11].ay" valueReference="4011" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 837 -->
-    <ScalarVariable name="span[12].mid.dy" valueReference="3012" description="Lateral displacement of the deck centroid at midspan of span 12 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[12].ay" valueReference="4012" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 838 -->
-    <ScalarVariable name="span[13].mid.dy" valueReference="3013" description="Lateral displacement of the deck centroid at midspan of span 13 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[13].ay" valueReference="4013" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 839 -->
-    <ScalarVariable name="span[14].mid.dy" valueReference="3014" description="Lateral displacement of the deck centroid at midspan of span 14 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[14].ay" valueReference="4014" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 840 -->
-    <ScalarVariable name="span[15].mid.dy" valueReference="3015" description="Lateral displacement of the deck centroid at midspan of span 15 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[15].ay" valueReference="4015" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 841 -->
-    <ScalarVariable name="span[16].mid.dy" valueReference="3016" description="Lateral displacement of the deck centroid at midspan of span 16 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[16].ay" valueReference="4016" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 842 -->
-    <ScalarVariable name="span[17].mid.dy" valueReference="3017" description="Lateral displacement of the deck centroid at midspan of span 17 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[17].ay" valueReference="4017" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 843 -->
-    <ScalarVariable name="span[18].mid.dy" valueReference="3018" description="Lateral displacement of the deck centroid at midspan of span 18 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[18].ay" valueReference="4018" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 844 -->
-    <ScalarVariable name="span[19].mid.dy" valueReference="3019" description="Lateral displacement of the deck centroid at midspan of span 19 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[19].ay" valueReference="4019" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 845 -->
-    <ScalarVariable name="span[20].mid.dy" valueReference="3020" description="Lateral displacement of the deck centroid at midspan of span 20 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[20].ay" valueReference="4020" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 846 -->
-    <ScalarVariable name="span[1].mid.dz" valueReference="3101" description="Vertical displacement of the deck centroid at midspan of span 1 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[21].ay" valueReference="4021" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 847 -->
-    <ScalarVariable name="span[2].mid.dz" valueReference="3102" description="Vertical displacement of the deck centroid at midspan of span 2 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[22].ay" valueReference="4022" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 848 -->
-    <ScalarVariable name="span[3].mid.dz" valueReference="3103" description="Vertical displacement of the deck centroid at midspan of span 3 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[23].ay" valueReference="4023" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 849 -->
-    <ScalarVariable name="span[4].mid.dz" valueReference="3104" description="Vertical displacement of the deck centroid at midspan of span 4 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[24].ay" valueReference="4024" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 850 -->
-    <ScalarVariable name="span[5].mid.dz" valueReference="3105" description="Vertical displacement of the deck centroid at midspan of span 5 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[25].ay" valueReference="4025" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 851 -->
-    <ScalarVariable name="span[6].mid.dz" valueReference="3106" description="Vertical displacement of the deck centroid at midspan of span 6 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[26].ay" valueReference="4026" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 852 -->
-    <ScalarVariable name="span[7].mid.dz" valueReference="3107" description="Vertical displacement of the deck centroid at midspan of span 7 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[27].ay" valueReference="4027" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 853 -->
-    <ScalarVariable name="span[8].mid.dz" valueReference="3108" description="Vertical displacement of the deck centroid at midspan of span 8 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[28].ay" valueReference="4028" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 854 -->
-    <ScalarVariable name="span[9].mid.dz" valueReference="3109" description="Vertical displacement of the deck centroid at midspan of span 9 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[29].ay" valueReference="4029" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 855 -->
-    <ScalarVariable name="span[10].mid.dz" valueReference="3110" description="Vertical displacement of the deck centroid at midspan of span 10 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[30].ay" valueReference="4030" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 856 -->
-    <ScalarVariable name="span[11].mid.dz" valueReference="3111" description="Vertical displacement of the deck centroid at midspan of span 11 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[31].ay" valueReference="4031" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 857 -->
-    <ScalarVariable name="span[12].mid.dz" valueReference="3112" description="Vertical displacement of the deck centroid at midspan of span 12 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[32].ay" valueReference="4032" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 858 -->
-    <ScalarVariable name="span[13].mid.dz" valueReference="3113" description="Vertical displacement of the deck centroid at midspan of span 13 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[33].ay" valueReference="4033" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 859 -->
-    <ScalarVariable name="span[14].mid.dz" valueReference="3114" description="Vertical displacement of the deck centroid at midspan of span 14 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[34].ay" valueReference="4034" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 860 -->
-    <ScalarVariable name="span[15].mid.dz" valueReference="3115" description="Vertical displacement of the deck centroid at midspan of span 15 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[35].ay" valueReference="4035" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 861 -->
-    <ScalarVariable name="span[16].mid.dz" valueReference="3116" description="Vertical displacement of the deck centroid at midspan of span 16 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[36].ay" valueReference="4036" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 862 -->
-    <ScalarVariable name="span[17].mid.dz" valueReference="3117" description="Vertical displacement of the deck centroid at midspan of span 17 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[37].ay" valueReference="4037" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 863 -->
-    <ScalarVariable name="span[18].mid.dz" valueReference="3118" description="Vertical displacement of the deck centroid at midspan of span 18 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[38].ay" valueReference="4038" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 864 -->
-    <ScalarVariable name="span[19].mid.dz" valueReference="3119" description="Vertical displacement of the deck centroid at midspan of span 19 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[39].ay" valueReference="4039" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 865 -->
-    <ScalarVariable name="span[20].mid.dz" valueReference="3120" description="Vertical displacement of the deck centroid at midspan of span 20 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="load[40].ay" valueReference="4040" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 866 -->
-    <ScalarVariable name="span[1].mid.ay" valueReference="3201" description="Lateral acceleration of the deck centroid at midspan of span 1 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[41].ay" valueReference="4041" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 867 -->
-    <ScalarVariable name="span[2].mid.ay" valueReference="3202" description="Lateral acceleration of the deck centroid at midspan of span 2 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[42].ay" valueReference="4042" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 868 -->
-    <ScalarVariable name="span[3].mid.ay" valueReference="3203" description="Lateral acceleration of the deck centroid at midspan of span 3 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[43].ay" valueReference="4043" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 869 -->
-    <ScalarVariable name="span[4].mid.ay" valueReference="3204" description="Lateral acceleration of the deck centroid at midspan of span 4 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[44].ay" valueReference="4044" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 870 -->
-    <ScalarVariable name="span[5].mid.ay" valueReference="3205" description="Lateral acceleration of the deck centroid at midspan of span 5 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[45].ay" valueReference="4045" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 871 -->
-    <ScalarVariable name="span[6].mid.ay" valueReference="3206" description="Lateral acceleration of the deck centroid at midspan of span 6 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[46].ay" valueReference="4046" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 872 -->
-    <ScalarVariable name="span[7].mid.ay" valueReference="3207" description="Lateral acceleration of the deck centroid at midspan of span 7 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[47].ay" valueReference="4047" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 873 -->
-    <ScalarVariable name="span[8].mid.ay" valueReference="3208" description="Lateral acceleration of the deck centroid at midspan of span 8 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[48].ay" valueReference="4048" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 874 -->
-    <ScalarVariable name="span[9].mid.ay" valueReference="3209" description="Lateral acceleration of the deck centroid at midspan of span 9 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[49].ay" valueReference="4049" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 875 -->
-    <ScalarVariable name="span[10].mid.ay" valueReference="3210" description="Lateral acceleration of the deck centroid at midspan of span 10 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[50].ay" valueReference="4050" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 876 -->
-    <ScalarVariable name="span[11].mid.ay" valueReference="3211" description="Lateral acceleration of the deck centroid at midspan of span 11 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[51].ay" valueReference="4051" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 877 -->
-    <ScalarVariable name="span[12].mid.ay" valueReference="3212" description="Lateral acceleration of the deck centroid at midspan of span 12 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[52].ay" valueReference="4052" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 878 -->
-    <ScalarVariable name="span[13].mid.ay" valueReference="3213" description="Lateral acceleration of the deck centroid at midspan of span 13 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[53].ay" valueReference="4053" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 879 -->
-    <ScalarVariable name="span[14].mid.ay" valueReference="3214" description="Lateral acceleration of the deck centroid at midspan of span 14 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[54].ay" valueReference="4054" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 880 -->
-    <ScalarVariable name="span[15].mid.ay" valueReference="3215" description="Lateral acceleration of the deck centroid at midspan of span 15 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[55].ay" valueReference="4055" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 881 -->
-    <ScalarVariable name="span[16].mid.ay" valueReference="3216" description="Lateral acceleration of the deck centroid at midspan of span 16 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[56].ay" valueReference="4056" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 882 -->
-    <ScalarVariable name="span[17].mid.ay" valueReference="3217" description="Lateral acceleration of the deck centroid at midspan of span 17 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[57].ay" valueReference="4057" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 883 -->
-    <ScalarVariable name="span[18].mid.ay" valueReference="3218" description="Lateral acceleration of the deck centroid at midspan of span 18 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[58].ay" valueReference="4058" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 884 -->
-    <ScalarVariable name="span[19].mid.ay" valueReference="3219" description="Lateral acceleration of the deck centroid at midspan of span 19 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[59].ay" valueReference="4059" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 885 -->
-    <ScalarVariable name="span[20].mid.ay" valueReference="3220" description="Lateral acceleration of the deck centroid at midspan of span 20 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[60].ay" valueReference="4060" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 886 -->
-    <ScalarVariable name="span[1].mid.az" valueReference="3301" description="Vertical acceleration of the deck centroid at midspan of span 1 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[61].ay" valueReference="4061" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 887 -->
-    <ScalarVariable name="span[2].mid.az" valueReference="3302" description="Vertical acceleration of the deck centroid at midspan of span 2 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[62].ay" valueReference="4062" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 888 -->
-    <ScalarVariable name="span[3].mid.az" valueReference="3303" description="Vertical acceleration of the deck centroid at midspan of span 3 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[63].ay" valueReference="4063" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 889 -->
-    <ScalarVariable name="span[4].mid.az" valueReference="3304" description="Vertical acceleration of the deck centroid at midspan of span 4 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[64].ay" valueReference="4064" description="Lateral acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 890 -->
-    <ScalarVariable name="span[5].mid.az" valueReference="3305" description="Vertical acceleration of the deck centroid at midspan of span 5 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[1].az" valueReference="4101" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 891 -->
-    <ScalarVariable name="span[6].mid.az" valueReference="3306" description="Vertical acceleration of the deck centroid at midspan of span 6 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[2].az" valueReference="4102" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 892 -->
-    <ScalarVariable name="span[7].mid.az" valueReference="3307" description="Vertical acceleration of the deck centroid at midspan of span 7 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[3].az" valueReference="4103" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 893 -->
-    <ScalarVariable name="span[8].mid.az" valueReference="3308" description="Vertical acceleration of the deck centroid at midspan of span 8 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[4].az" valueReference="4104" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 894 -->
-    <ScalarVariable name="span[9].mid.az" valueReference="3309" description="Vertical acceleration of the deck centroid at midspan of span 9 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[5].az" valueReference="4105" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 895 -->
-    <ScalarVariable name="span[10].mid.az" valueReference="3310" description="Vertical acceleration of the deck centroid at midspan of span 10 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[6].az" valueReference="4106" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 896 -->
-    <ScalarVariable name="span[11].mid.az" valueReference="3311" description="Vertical acceleration of the deck centroid at midspan of span 11 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[7].az" valueReference="4107" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 897 -->
-    <ScalarVariable name="span[12].mid.az" valueReference="3312" description="Vertical acceleration of the deck centroid at midspan of span 12 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[8].az" valueReference="4108" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 898 -->
-    <ScalarVariable name="span[13].mid.az" valueReference="3313" description="Vertical acceleration of the deck centroid at midspan of span 13 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[9].az" valueReference="4109" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 899 -->
-    <ScalarVariable name="span[14].mid.az" valueReference="3314" description="Vertical acceleration of the deck centroid at midspan of span 14 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[10].az" valueReference="4110" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 900 -->
-    <ScalarVariable name="span[15].mid.az" valueReference="3315" description="Vertical acceleration of the deck centroid at midspan of span 15 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[11].az" valueReference="4111" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 901 -->
-    <ScalarVariable name="span[16].mid.az" valueReference="3316" description="Vertical acceleration of the deck centroid at midspan of span 16 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[12].az" valueReference="4112" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 902 -->
-    <ScalarVariable name="span[17].mid.az" valueReference="3317" description="Vertical acceleration of the deck centroid at midspan of span 17 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[13].az" valueReference="4113" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 903 -->
-    <ScalarVariable name="span[18].mid.az" valueReference="3318" description="Vertical acceleration of the deck centroid at midspan of span 18 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[14].az" valueReference="4114" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 904 -->
-    <ScalarVariable name="span[19].mid.az" valueReference="3319" description="Vertical acceleration of the deck centroid at midspan of span 19 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[15].az" valueReference="4115" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 905 -->
-    <ScalarVariable name="span[20].mid.az" valueReference="3320" description="Vertical acceleration of the deck centroid at midspan of span 20 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="load[16].az" valueReference="4116" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 906 -->
+    <ScalarVariable name="load[17].az" valueReference="4117" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 907 -->
+    <ScalarVariable name="load[18].az" valueReference="4118" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 908 -->
+    <ScalarVariable name="load[19].az" valueReference="4119" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 909 -->
+    <ScalarVariable name="load[20].az" valueReference="4120" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 910 -->
+    <ScalarVariable name="load[21].az" valueReference="4121" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 911 -->
+    <ScalarVariable name="load[22].az" valueReference="4122" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 912 -->
+    <ScalarVariable name="load[23].az" valueReference="4123" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 913 -->
+    <ScalarVariable name="load[24].az" valueReference="4124" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 914 -->
+    <ScalarVariable name="load[25].az" valueReference="4125" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 915 -->
+    <ScalarVariable name="load[26].az" valueReference="4126" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 916 -->
+    <ScalarVariable name="load[27].az" valueReference="4127" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 917 -->
+    <ScalarVariable name="load[28].az" valueReference="4128" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 918 -->
+    <ScalarVariable name="load[29].az" valueReference="4129" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 919 -->
+    <ScalarVariable name="load[30].az" valueReference="4130" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 920 -->
+    <ScalarVariable name="load[31].az" valueReference="4131" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 921 -->
+    <ScalarVariable name="load[32].az" valueReference="4132" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 922 -->
+    <ScalarVariable name="load[33].az" valueReference="4133" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 923 -->
+    <ScalarVariable name="load[34].az" valueReference="4134" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 924 -->
+    <ScalarVariable name="load[35].az" valueReference="4135" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 925 -->
+    <ScalarVariable name="load[36].az" valueReference="4136" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 926 -->
+    <ScalarVariable name="load[37].az" valueReference="4137" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 927 -->
+    <ScalarVariable name="load[38].az" valueReference="4138" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 928 -->
+    <ScalarVariable name="load[39].az" valueReference="4139" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 929 -->
+    <ScalarVariable name="load[40].az" valueReference="4140" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 930 -->
+    <ScalarVariable name="load[41].az" valueReference="4141" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 931 -->
+    <ScalarVariable name="load[42].az" valueReference="4142" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 932 -->
+    <ScalarVariable name="load[43].az" valueReference="4143" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 933 -->
+    <ScalarVariable name="load[44].az" valueReference="4144" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 934 -->
+    <ScalarVariable name="load[45].az" valueReference="4145" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 935 -->
+    <ScalarVariable name="load[46].az" valueReference="4146" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 936 -->
+    <ScalarVariable name="load[47].az" valueReference="4147" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 937 -->
+    <ScalarVariable name="load[48].az" valueReference="4148" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 938 -->
+    <ScalarVariable name="load[49].az" valueReference="4149" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 939 -->
+    <ScalarVariable name="load[50].az" valueReference="4150" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 940 -->
+    <ScalarVariable name="load[51].az" valueReference="4151" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 941 -->
+    <ScalarVariable name="load[52].az" valueReference="4152" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 942 -->
+    <ScalarVariable name="load[53].az" valueReference="4153" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 943 -->
+    <ScalarVariable name="load[54].az" valueReference="4154" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 944 -->
+    <ScalarVariable name="load[55].az" valueReference="4155" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 945 -->
+    <ScalarVariable name="load[56].az" valueReference="4156" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 946 -->
+    <ScalarVariable name="load[57].az" valueReference="4157" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 947 -->
+    <ScalarVariable name="load[58].az" valueReference="4158" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 948 -->
+    <ScalarVariable name="load[59].az" valueReference="4159" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 949 -->
+    <ScalarVariable name="load[60].az" valueReference="4160" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 950 -->
+    <ScalarVariable name="load[61].az" valueReference="4161" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 951 -->
+    <ScalarVariable name="load[62].az" valueReference="4162" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 952 -->
+    <ScalarVariable name="load[63].az" valueReference="4163" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 953 -->
+    <ScalarVariable name="load[64].az" valueReference="4164" description="Vertical acceleration of the track centre line at the fixed point x (material, no convective part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 954 -->
+    <ScalarVariable name="load[1].ax" valueReference="4201" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 955 -->
+    <ScalarVariable name="load[2].ax" valueReference="4202" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 956 -->
+    <ScalarVariable name="load[3].ax" valueReference="4203" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 957 -->
+    <ScalarVariable name="load[4].ax" valueReference="4204" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 958 -->
+    <ScalarVariable name="load[5].ax" valueReference="4205" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 959 -->
+    <ScalarVariable name="load[6].ax" valueReference="4206" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 960 -->
+    <ScalarVariable name="load[7].ax" valueReference="4207" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 961 -->
+    <ScalarVariable name="load[8].ax" valueReference="4208" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 962 -->
+    <ScalarVariable name="load[9].ax" valueReference="4209" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 963 -->
+    <ScalarVariable name="load[10].ax" valueReference="4210" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 964 -->
+    <ScalarVariable name="load[11].ax" valueReference="4211" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 965 -->
+    <ScalarVariable name="load[12].ax" valueReference="4212" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 966 -->
+    <ScalarVariable name="load[13].ax" valueReference="4213" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 967 -->
+    <ScalarVariable name="load[14].ax" valueReference="4214" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 968 -->
+    <ScalarVariable name="load[15].ax" valueReference="4215" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 969 -->
+    <ScalarVariable name="load[16].ax" valueReference="4216" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 970 -->
+    <ScalarVariable name="load[17].ax" valueReference="4217" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 971 -->
+    <ScalarVariable name="load[18].ax" valueReference="4218" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 972 -->
+    <ScalarVariable name="load[19].ax" valueReference="4219" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 973 -->
+    <ScalarVariable name="load[20].ax" valueReference="4220" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 974 -->
+    <ScalarVariable name="load[21].ax" valueReference="4221" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 975 -->
+    <ScalarVariable name="load[22].ax" valueReference="4222" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 976 -->
+    <ScalarVariable name="load[23].ax" valueReference="4223" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 977 -->
+    <ScalarVariable name="load[24].ax" valueReference="4224" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 978 -->
+    <ScalarVariable name="load[25].ax" valueReference="4225" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 979 -->
+    <ScalarVariable name="load[26].ax" valueReference="4226" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 980 -->
+    <ScalarVariable name="load[27].ax" valueReference="4227" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 981 -->
+    <ScalarVariable name="load[28].ax" valueReference="4228" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 982 -->
+    <ScalarVariable name="load[29].ax" valueReference="4229" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 983 -->
+    <ScalarVariable name="load[30].ax" valueReference="4230" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 984 -->
+    <ScalarVariable name="load[31].ax" valueReference="4231" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 985 -->
+    <ScalarVariable name="load[32].ax" valueReference="4232" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 986 -->
+    <ScalarVariable name="load[33].ax" valueReference="4233" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 987 -->
+    <ScalarVariable name="load[34].ax" valueReference="4234" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 988 -->
+    <ScalarVariable name="load[35].ax" valueReference="4235" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 989 -->
+    <ScalarVariable name="load[36].ax" valueReference="4236" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 990 -->
+    <ScalarVariable name="load[37].ax" valueReference="4237" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 991 -->
+    <ScalarVariable name="load[38].ax" valueReference="4238" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 992 -->
+    <ScalarVariable name="load[39].ax" valueReference="4239" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 993 -->
+    <ScalarVariable name="load[40].ax" valueReference="4240" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 994 -->
+    <ScalarVariable name="load[41].ax" valueReference="4241" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 995 -->
+    <ScalarVariable name="load[42].ax" valueReference="4242" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 996 -->
+    <ScalarVariable name="load[43].ax" valueReference="4243" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 997 -->
+    <ScalarVariable name="load[44].ax" valueReference="4244" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 998 -->
+    <ScalarVariable name="load[45].ax" valueReference="4245" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 999 -->
+    <ScalarVariable name="load[46].ax" valueReference="4246" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 1000 -->
+    <ScalarVariable name="load[47].ax" valueReference="4247" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 1001 -->
+    <ScalarVariable name="load[48].ax" valueReference="4248" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 1002 -->
+    <ScalarVariable name="load[49].ax" valueReference="4249" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 1003 -->
+    <ScalarVariable name="load[50].ax" valueReference="4250" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 1004 -->
+    <ScalarVariable name="load[51].ax" valueReference="4251" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 1005 -->
+    <ScalarVariable name="load[52].ax" valueReference="4252" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 1006 -->
+    <ScalarVariable name="load[53].ax" valueReference="4253" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 1007 -->
+    <ScalarVariable name="load[54].ax" valueReference="4254" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 1008 -->
+    <ScalarVariable name="load[55].ax" valueReference="4255" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 1009 -->
+    <ScalarVariable name="load[56].ax" valueReference="4256" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 1010 -->
+    <ScalarVariable name="load[57].ax" valueReference="4257" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 1011 -->
+    <ScalarVariable name="load[58].ax" valueReference="4258" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 1012 -->
+    <ScalarVariable name="load[59].ax" valueReference="4259" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 1013 -->
+    <ScalarVariable name="load[60].ax" valueReference="4260" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 1014 -->
+    <ScalarVariable name="load[61].ax" valueReference="4261" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 1015 -->
+    <ScalarVariable name="load[62].ax" valueReference="4262" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 1016 -->
+    <ScalarVariable name="load[63].ax" valueReference="4263" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 1017 -->
+    <ScalarVariable name="load[64].ax" valueReference="4264" description="Roll acceleration of the deck at the fixed point x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 1018 -->
+    <ScalarVariable name="span[1].mid.dy" valueReference="3001" description="Lateral displacement of the deck centroid at midspan of span 1 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1019 -->
+    <ScalarVariable name="span[2].mid.dy" valueReference="3002" description="Lateral displacement of the deck centroid at midspan of span 2 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1020 -->
+    <ScalarVariable name="span[3].mid.dy" valueReference="3003" description="Lateral displacement of the deck centroid at midspan of span 3 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1021 -->
+    <ScalarVariable name="span[4].mid.dy" valueReference="3004" description="Lateral displacement of the deck centroid at midspan of span 4 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1022 -->
+    <ScalarVariable name="span[5].mid.dy" valueReference="3005" description="Lateral displacement of the deck centroid at midspan of span 5 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1023 -->
+    <ScalarVariable name="span[6].mid.dy" valueReference="3006" description="Lateral displacement of the deck centroid at midspan of span 6 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1024 -->
+    <ScalarVariable name="span[7].mid.dy" valueReference="3007" description="Lateral displacement of the deck centroid at midspan of span 7 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1025 -->
+    <ScalarVariable name="span[8].mid.dy" valueReference="3008" description="Lateral displacement of the deck centroid at midspan of span 8 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1026 -->
+    <ScalarVariable name="span[9].mid.dy" valueReference="3009" description="Lateral displacement of the deck centroid at midspan of span 9 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1027 -->
+    <ScalarVariable name="span[10].mid.dy" valueReference="3010" description="Lateral displacement of the deck centroid at midspan of span 10 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1028 -->
+    <ScalarVariable name="span[11].mid.dy" valueReference="3011" description="Lateral displacement of the deck centroid at midspan of span 11 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1029 -->
+    <ScalarVariable name="span[12].mid.dy" valueReference="3012" description="Lateral displacement of the deck centroid at midspan of span 12 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1030 -->
+    <ScalarVariable name="span[13].mid.dy" valueReference="3013" description="Lateral displacement of the deck centroid at midspan of span 13 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1031 -->
+    <ScalarVariable name="span[14].mid.dy" valueReference="3014" description="Lateral displacement of the deck centroid at midspan of span 14 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1032 -->
+    <ScalarVariable name="span[15].mid.dy" valueReference="3015" description="Lateral displacement of the deck centroid at midspan of span 15 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1033 -->
+    <ScalarVariable name="span[16].mid.dy" valueReference="3016" description="Lateral displacement of the deck centroid at midspan of span 16 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1034 -->
+    <ScalarVariable name="span[17].mid.dy" valueReference="3017" description="Lateral displacement of the deck centroid at midspan of span 17 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1035 -->
+    <ScalarVariable name="span[18].mid.dy" valueReference="3018" description="Lateral displacement of the deck centroid at midspan of span 18 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1036 -->
+    <ScalarVariable name="span[19].mid.dy" valueReference="3019" description="Lateral displacement of the deck centroid at midspan of span 19 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1037 -->
+    <ScalarVariable name="span[20].mid.dy" valueReference="3020" description="Lateral displacement of the deck centroid at midspan of span 20 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1038 -->
+    <ScalarVariable name="span[1].mid.dz" valueReference="3101" description="Vertical displacement of the deck centroid at midspan of span 1 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1039 -->
+    <ScalarVariable name="span[2].mid.dz" valueReference="3102" description="Vertical displacement of the deck centroid at midspan of span 2 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1040 -->
+    <ScalarVariable name="span[3].mid.dz" valueReference="3103" description="Vertical displacement of the deck centroid at midspan of span 3 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1041 -->
+    <ScalarVariable name="span[4].mid.dz" valueReference="3104" description="Vertical displacement of the deck centroid at midspan of span 4 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1042 -->
+    <ScalarVariable name="span[5].mid.dz" valueReference="3105" description="Vertical displacement of the deck centroid at midspan of span 5 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1043 -->
+    <ScalarVariable name="span[6].mid.dz" valueReference="3106" description="Vertical displacement of the deck centroid at midspan of span 6 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1044 -->
+    <ScalarVariable name="span[7].mid.dz" valueReference="3107" description="Vertical displacement of the deck centroid at midspan of span 7 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1045 -->
+    <ScalarVariable name="span[8].mid.dz" valueReference="3108" description="Vertical displacement of the deck centroid at midspan of span 8 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1046 -->
+    <ScalarVariable name="span[9].mid.dz" valueReference="3109" description="Vertical displacement of the deck centroid at midspan of span 9 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1047 -->
+    <ScalarVariable name="span[10].mid.dz" valueReference="3110" description="Vertical displacement of the deck centroid at midspan of span 10 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1048 -->
+    <ScalarVariable name="span[11].mid.dz" valueReference="3111" description="Vertical displacement of the deck centroid at midspan of span 11 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1049 -->
+    <ScalarVariable name="span[12].mid.dz" valueReference="3112" description="Vertical displacement of the deck centroid at midspan of span 12 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1050 -->
+    <ScalarVariable name="span[13].mid.dz" valueReference="3113" description="Vertical displacement of the deck centroid at midspan of span 13 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1051 -->
+    <ScalarVariable name="span[14].mid.dz" valueReference="3114" description="Vertical displacement of the deck centroid at midspan of span 14 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1052 -->
+    <ScalarVariable name="span[15].mid.dz" valueReference="3115" description="Vertical displacement of the deck centroid at midspan of span 15 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1053 -->
+    <ScalarVariable name="span[16].mid.dz" valueReference="3116" description="Vertical displacement of the deck centroid at midspan of span 16 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1054 -->
+    <ScalarVariable name="span[17].mid.dz" valueReference="3117" description="Vertical displacement of the deck centroid at midspan of span 17 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1055 -->
+    <ScalarVariable name="span[18].mid.dz" valueReference="3118" description="Vertical displacement of the deck centroid at midspan of span 18 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1056 -->
+    <ScalarVariable name="span[19].mid.dz" valueReference="3119" description="Vertical displacement of the deck centroid at midspan of span 19 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1057 -->
+    <ScalarVariable name="span[20].mid.dz" valueReference="3120" description="Vertical displacement of the deck centroid at midspan of span 20 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1058 -->
+    <ScalarVariable name="span[1].mid.ay" valueReference="3201" description="Lateral acceleration of the deck centroid at midspan of span 1 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1059 -->
+    <ScalarVariable name="span[2].mid.ay" valueReference="3202" description="Lateral acceleration of the deck centroid at midspan of span 2 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1060 -->
+    <ScalarVariable name="span[3].mid.ay" valueReference="3203" description="Lateral acceleration of the deck centroid at midspan of span 3 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1061 -->
+    <ScalarVariable name="span[4].mid.ay" valueReference="3204" description="Lateral acceleration of the deck centroid at midspan of span 4 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1062 -->
+    <ScalarVariable name="span[5].mid.ay" valueReference="3205" description="Lateral acceleration of the deck centroid at midspan of span 5 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1063 -->
+    <ScalarVariable name="span[6].mid.ay" valueReference="3206" description="Lateral acceleration of the deck centroid at midspan of span 6 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1064 -->
+    <ScalarVariable name="span[7].mid.ay" valueReference="3207" description="Lateral acceleration of the deck centroid at midspan of span 7 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1065 -->
+    <ScalarVariable name="span[8].mid.ay" valueReference="3208" description="Lateral acceleration of the deck centroid at midspan of span 8 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1066 -->
+    <ScalarVariable name="span[9].mid.ay" valueReference="3209" description="Lateral acceleration of the deck centroid at midspan of span 9 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1067 -->
+    <ScalarVariable name="span[10].mid.ay" valueReference="3210" description="Lateral acceleration of the deck centroid at midspan of span 10 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1068 -->
+    <ScalarVariable name="span[11].mid.ay" valueReference="3211" description="Lateral acceleration of the deck centroid at midspan of span 11 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1069 -->
+    <ScalarVariable name="span[12].mid.ay" valueReference="3212" description="Lateral acceleration of the deck centroid at midspan of span 12 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1070 -->
+    <ScalarVariable name="span[13].mid.ay" valueReference="3213" description="Lateral acceleration of the deck centroid at midspan of span 13 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1071 -->
+    <ScalarVariable name="span[14].mid.ay" valueReference="3214" description="Lateral acceleration of the deck centroid at midspan of span 14 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1072 -->
+    <ScalarVariable name="span[15].mid.ay" valueReference="3215" description="Lateral acceleration of the deck centroid at midspan of span 15 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1073 -->
+    <ScalarVariable name="span[16].mid.ay" valueReference="3216" description="Lateral acceleration of the deck centroid at midspan of span 16 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1074 -->
+    <ScalarVariable name="span[17].mid.ay" valueReference="3217" description="Lateral acceleration of the deck centroid at midspan of span 17 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1075 -->
+    <ScalarVariable name="span[18].mid.ay" valueReference="3218" description="Lateral acceleration of the deck centroid at midspan of span 18 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1076 -->
+    <ScalarVariable name="span[19].mid.ay" valueReference="3219" description="Lateral acceleration of the deck centroid at midspan of span 19 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1077 -->
+    <ScalarVariable name="span[20].mid.ay" valueReference="3220" description="Lateral acceleration of the deck centroid at midspan of span 20 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1078 -->
+    <ScalarVariable name="span[1].mid.az" valueReference="3301" description="Vertical acceleration of the deck centroid at midspan of span 1 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1079 -->
+    <ScalarVariable name="span[2].mid.az" valueReference="3302" description="Vertical acceleration of the deck centroid at midspan of span 2 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1080 -->
+    <ScalarVariable name="span[3].mid.az" valueReference="3303" description="Vertical acceleration of the deck centroid at midspan of span 3 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1081 -->
+    <ScalarVariable name="span[4].mid.az" valueReference="3304" description="Vertical acceleration of the deck centroid at midspan of span 4 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1082 -->
+    <ScalarVariable name="span[5].mid.az" valueReference="3305" description="Vertical acceleration of the deck centroid at midspan of span 5 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1083 -->
+    <ScalarVariable name="span[6].mid.az" valueReference="3306" description="Vertical acceleration of the deck centroid at midspan of span 6 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1084 -->
+    <ScalarVariable name="span[7].mid.az" valueReference="3307" description="Vertical acceleration of the deck centroid at midspan of span 7 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1085 -->
+    <ScalarVariable name="span[8].mid.az" valueReference="3308" description="Vertical acceleration of the deck centroid at midspan of span 8 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1086 -->
+    <ScalarVariable name="span[9].mid.az" valueReference="3309" description="Vertical acceleration of the deck centroid at midspan of span 9 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1087 -->
+    <ScalarVariable name="span[10].mid.az" valueReference="3310" description="Vertical acceleration of the deck centroid at midspan of span 10 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1088 -->
+    <ScalarVariable name="span[11].mid.az" valueReference="3311" description="Vertical acceleration of the deck centroid at midspan of span 11 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1089 -->
+    <ScalarVariable name="span[12].mid.az" valueReference="3312" description="Vertical acceleration of the deck centroid at midspan of span 12 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1090 -->
+    <ScalarVariable name="span[13].mid.az" valueReference="3313" description="Vertical acceleration of the deck centroid at midspan of span 13 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1091 -->
+    <ScalarVariable name="span[14].mid.az" valueReference="3314" description="Vertical acceleration of the deck centroid at midspan of span 14 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1092 -->
+    <ScalarVariable name="span[15].mid.az" valueReference="3315" description="Vertical acceleration of the deck centroid at midspan of span 15 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1093 -->
+    <ScalarVariable name="span[16].mid.az" valueReference="3316" description="Vertical acceleration of the deck centroid at midspan of span 16 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1094 -->
+    <ScalarVariable name="span[17].mid.az" valueReference="3317" description="Vertical acceleration of the deck centroid at midspan of span 17 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1095 -->
+    <ScalarVariable name="span[18].mid.az" valueReference="3318" description="Vertical acceleration of the deck centroid at midspan of span 18 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1096 -->
+    <ScalarVariable name="span[19].mid.az" valueReference="3319" description="Vertical acceleration of the deck centroid at midspan of span 19 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1097 -->
+    <ScalarVariable name="span[20].mid.az" valueReference="3320" description="Vertical acceleration of the deck centroid at midspan of span 20 (0 beyond n_spans; span 6 is the seed&apos;s node B138)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 1098 -->
     <ScalarVariable name="n_dof" valueReference="3900" description="Degrees of freedom of the FE model" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 907 -->
+    <!-- index 1099 -->
     <ScalarVariable name="steps" valueReference="3901" description="Internal Newmark steps taken so far" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
@@ -4292,6 +5063,198 @@
       <Unknown index="905"/>
       <Unknown index="906"/>
       <Unknown index="907"/>
+      <Unknown index="908"/>
+      <Unknown index="909"/>
+      <Unknown index="910"/>
+      <Unknown index="911"/>
+      <Unknown index="912"/>
+      <Unknown index="913"/>
+      <Unknown index="914"/>
+      <Unknown index="915"/>
+      <Unknown index="916"/>
+      <Unknown index="917"/>
+      <Unknown index="918"/>
+      <Unknown index="919"/>
+      <Unknown index="920"/>
+      <Unknown index="921"/>
+      <Unknown index="922"/>
+      <Unknown index="923"/>
+      <Unknown index="924"/>
+      <Unknown index="925"/>
+      <Unknown index="926"/>
+      <Unknown index="927"/>
+      <Unknown index="928"/>
+      <Unknown index="929"/>
+      <Unknown index="930"/>
+      <Unknown index="931"/>
+      <Unknown index="932"/>
+      <Unknown index="933"/>
+      <Unknown index="934"/>
+      <Unknown index="935"/>
+      <Unknown index="936"/>
+      <Unknown index="937"/>
+      <Unknown index="938"/>
+      <Unknown index="939"/>
+      <Unknown index="940"/>
+      <Unknown index="941"/>
+      <Unknown index="942"/>
+      <Unknown index="943"/>
+      <Unknown index="944"/>
+      <Unknown index="945"/>
+      <Unknown index="946"/>
+      <Unknown index="947"/>
+      <Unknown index="948"/>
+      <Unknown index="949"/>
+      <Unknown index="950"/>
+      <Unknown index="951"/>
+      <Unknown index="952"/>
+      <Unknown index="953"/>
+      <Unknown index="954"/>
+      <Unknown index="955"/>
+      <Unknown index="956"/>
+      <Unknown index="957"/>
+      <Unknown index="958"/>
+      <Unknown index="959"/>
+      <Unknown index="960"/>
+      <Unknown index="961"/>
+      <Unknown index="962"/>
+      <Unknown index="963"/>
+      <Unknown index="964"/>
+      <Unknown index="965"/>
+      <Unknown index="966"/>
+      <Unknown index="967"/>
+      <Unknown index="968"/>
+      <Unknown index="969"/>
+      <Unknown index="970"/>
+      <Unknown index="971"/>
+      <Unknown index="972"/>
+      <Unknown index="973"/>
+      <Unknown index="974"/>
+      <Unknown index="975"/>
+      <Unknown index="976"/>
+      <Unknown index="977"/>
+      <Unknown index="978"/>
+      <Unknown index="979"/>
+      <Unknown index="980"/>
+      <Unknown index="981"/>
+      <Unknown index="982"/>
+      <Unknown index="983"/>
+      <Unknown index="984"/>
+      <Unknown index="985"/>
+      <Unknown index="986"/>
+      <Unknown index="987"/>
+      <Unknown index="988"/>
+      <Unknown index="989"/>
+      <Unknown index="990"/>
+      <Unknown index="991"/>
+      <Unknown index="992"/>
+      <Unknown index="993"/>
+      <Unknown index="994"/>
+      <Unknown index="995"/>
+      <Unknown index="996"/>
+      <Unknown index="997"/>
+      <Unknown index="998"/>
+      <Unknown index="999"/>
+      <Unknown index="1000"/>
+      <Unknown index="1001"/>
+      <Unknown index="1002"/>
+      <Unknown index="1003"/>
+      <Unknown index="1004"/>
+      <Unknown index="1005"/>
+      <Unknown index="1006"/>
+      <Unknown index="1007"/>
+      <Unknown index="1008"/>
+      <Unknown index="1009"/>
+      <Unknown index="1010"/>
+      <Unknown index="1011"/>
+      <Unknown index="1012"/>
+      <Unknown index="1013"/>
+      <Unknown index="1014"/>
+      <Unknown index="1015"/>
+      <Unknown index="1016"/>
+      <Unknown index="1017"/>
+      <Unknown index="1018"/>
+      <Unknown index="1019"/>
+      <Unknown index="1020"/>
+      <Unknown index="1021"/>
+      <Unknown index="1022"/>
+      <Unknown index="1023"/>
+      <Unknown index="1024"/>
+      <Unknown index="1025"/>
+      <Unknown index="1026"/>
+      <Unknown index="1027"/>
+      <Unknown index="1028"/>
+      <Unknown index="1029"/>
+      <Unknown index="1030"/>
+      <Unknown index="1031"/>
+      <Unknown index="1032"/>
+      <Unknown index="1033"/>
+      <Unknown index="1034"/>
+      <Unknown index="1035"/>
+      <Unknown index="1036"/>
+      <Unknown index="1037"/>
+      <Unknown index="1038"/>
+      <Unknown index="1039"/>
+      <Unknown index="1040"/>
+      <Unknown index="1041"/>
+      <Unknown index="1042"/>
+      <Unknown index="1043"/>
+      <Unknown index="1044"/>
+      <Unknown index="1045"/>
+      <Unknown index="1046"/>
+      <Unknown index="1047"/>
+      <Unknown index="1048"/>
+      <Unknown index="1049"/>
+      <Unknown index="1050"/>
+      <Unknown index="1051"/>
+      <Unknown index="1052"/>
+      <Unknown index="1053"/>
+      <Unknown index="1054"/>
+      <Unknown index="1055"/>
+      <Unknown index="1056"/>
+      <Unknown index="1057"/>
+      <Unknown index="1058"/>
+      <Unknown index="1059"/>
+      <Unknown index="1060"/>
+      <Unknown index="1061"/>
+      <Unknown index="1062"/>
+      <Unknown index="1063"/>
+      <Unknown index="1064"/>
+      <Unknown index="1065"/>
+      <Unknown index="1066"/>
+      <Unknown index="1067"/>
+      <Unknown index="1068"/>
+      <Unknown index="1069"/>
+      <Unknown index="1070"/>
+      <Unknown index="1071"/>
+      <Unknown index="1072"/>
+      <Unknown index="1073"/>
+      <Unknown index="1074"/>
+      <Unknown index="1075"/>
+      <Unknown index="1076"/>
+      <Unknown index="1077"/>
+      <Unknown index="1078"/>
+      <Unknown index="1079"/>
+      <Unknown index="1080"/>
+      <Unknown index="1081"/>
+      <Unknown index="1082"/>
+      <Unknown index="1083"/>
+      <Unknown index="1084"/>
+      <Unknown index="1085"/>
+      <Unknown index="1086"/>
+      <Unknown index="1087"/>
+      <Unknown index="1088"/>
+      <Unknown index="1089"/>
+      <Unknown index="1090"/>
+      <Unknown index="1091"/>
+      <Unknown index="1092"/>
+      <Unknown index="1093"/>
+      <Unknown index="1094"/>
+      <Unknown index="1095"/>
+      <Unknown index="1096"/>
+      <Unknown index="1097"/>
+      <Unknown index="1098"/>
+      <Unknown index="1099"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="314"/>
@@ -4888,6 +5851,198 @@
       <Unknown index="905"/>
       <Unknown index="906"/>
       <Unknown index="907"/>
+      <Unknown index="908"/>
+      <Unknown index="909"/>
+      <Unknown index="910"/>
+      <Unknown index="911"/>
+      <Unknown index="912"/>
+      <Unknown index="913"/>
+      <Unknown index="914"/>
+      <Unknown index="915"/>
+      <Unknown index="916"/>
+      <Unknown index="917"/>
+      <Unknown index="918"/>
+      <Unknown index="919"/>
+      <Unknown index="920"/>
+      <Unknown index="921"/>
+      <Unknown index="922"/>
+      <Unknown index="923"/>
+      <Unknown index="924"/>
+      <Unknown index="925"/>
+      <Unknown index="926"/>
+      <Unknown index="927"/>
+      <Unknown index="928"/>
+      <Unknown index="929"/>
+      <Unknown index="930"/>
+      <Unknown index="931"/>
+      <Unknown index="932"/>
+      <Unknown index="933"/>
+      <Unknown index="934"/>
+      <Unknown index="935"/>
+      <Unknown index="936"/>
+      <Unknown index="937"/>
+      <Unknown index="938"/>
+      <Unknown index="939"/>
+      <Unknown index="940"/>
+      <Unknown index="941"/>
+      <Unknown index="942"/>
+      <Unknown index="943"/>
+      <Unknown index="944"/>
+      <Unknown index="945"/>
+      <Unknown index="946"/>
+      <Unknown index="947"/>
+      <Unknown index="948"/>
+      <Unknown index="949"/>
+      <Unknown index="950"/>
+      <Unknown index="951"/>
+      <Unknown index="952"/>
+      <Unknown index="953"/>
+      <Unknown index="954"/>
+      <Unknown index="955"/>
+      <Unknown index="956"/>
+      <Unknown index="957"/>
+      <Unknown index="958"/>
+      <Unknown index="959"/>
+      <Unknown index="960"/>
+      <Unknown index="961"/>
+      <Unknown index="962"/>
+      <Unknown index="963"/>
+      <Unknown index="964"/>
+      <Unknown index="965"/>
+      <Unknown index="966"/>
+      <Unknown index="967"/>
+      <Unknown index="968"/>
+      <Unknown index="969"/>
+      <Unknown index="970"/>
+      <Unknown index="971"/>
+      <Unknown index="972"/>
+      <Unknown index="973"/>
+      <Unknown index="974"/>
+      <Unknown index="975"/>
+      <Unknown index="976"/>
+      <Unknown index="977"/>
+      <Unknown index="978"/>
+      <Unknown index="979"/>
+      <Unknown index="980"/>
+      <Unknown index="981"/>
+      <Unknown index="982"/>
+      <Unknown index="983"/>
+      <Unknown index="984"/>
+      <Unknown index="985"/>
+      <Unknown index="986"/>
+      <Unknown index="987"/>
+      <Unknown index="988"/>
+      <Unknown index="989"/>
+      <Unknown index="990"/>
+      <Unknown index="991"/>
+      <Unknown index="992"/>
+      <Unknown index="993"/>
+      <Unknown index="994"/>
+      <Unknown index="995"/>
+      <Unknown index="996"/>
+      <Unknown index="997"/>
+      <Unknown index="998"/>
+      <Unknown index="999"/>
+      <Unknown index="1000"/>
+      <Unknown index="1001"/>
+      <Unknown index="1002"/>
+      <Unknown index="1003"/>
+      <Unknown index="1004"/>
+      <Unknown index="1005"/>
+      <Unknown index="1006"/>
+      <Unknown index="1007"/>
+      <Unknown index="1008"/>
+      <Unknown index="1009"/>
+      <Unknown index="1010"/>
+      <Unknown index="1011"/>
+      <Unknown index="1012"/>
+      <Unknown index="1013"/>
+      <Unknown index="1014"/>
+      <Unknown index="1015"/>
+      <Unknown index="1016"/>
+      <Unknown index="1017"/>
+      <Unknown index="1018"/>
+      <Unknown index="1019"/>
+      <Unknown index="1020"/>
+      <Unknown index="1021"/>
+      <Unknown index="1022"/>
+      <Unknown index="1023"/>
+      <Unknown index="1024"/>
+      <Unknown index="1025"/>
+      <Unknown index="1026"/>
+      <Unknown index="1027"/>
+      <Unknown index="1028"/>
+      <Unknown index="1029"/>
+      <Unknown index="1030"/>
+      <Unknown index="1031"/>
+      <Unknown index="1032"/>
+      <Unknown index="1033"/>
+      <Unknown index="1034"/>
+      <Unknown index="1035"/>
+      <Unknown index="1036"/>
+      <Unknown index="1037"/>
+      <Unknown index="1038"/>
+      <Unknown index="1039"/>
+      <Unknown index="1040"/>
+      <Unknown index="1041"/>
+      <Unknown index="1042"/>
+      <Unknown index="1043"/>
+      <Unknown index="1044"/>
+      <Unknown index="1045"/>
+      <Unknown index="1046"/>
+      <Unknown index="1047"/>
+      <Unknown index="1048"/>
+      <Unknown index="1049"/>
+      <Unknown index="1050"/>
+      <Unknown index="1051"/>
+      <Unknown index="1052"/>
+      <Unknown index="1053"/>
+      <Unknown index="1054"/>
+      <Unknown index="1055"/>
+      <Unknown index="1056"/>
+      <Unknown index="1057"/>
+      <Unknown index="1058"/>
+      <Unknown index="1059"/>
+      <Unknown index="1060"/>
+      <Unknown index="1061"/>
+      <Unknown index="1062"/>
+      <Unknown index="1063"/>
+      <Unknown index="1064"/>
+      <Unknown index="1065"/>
+      <Unknown index="1066"/>
+      <Unknown index="1067"/>
+      <Unknown index="1068"/>
+      <Unknown index="1069"/>
+      <Unknown index="1070"/>
+      <Unknown index="1071"/>
+      <Unknown index="1072"/>
+      <Unknown index="1073"/>
+      <Unknown index="1074"/>
+      <Unknown index="1075"/>
+      <Unknown index="1076"/>
+      <Unknown index="1077"/>
+      <Unknown index="1078"/>
+      <Unknown index="1079"/>
+      <Unknown index="1080"/>
+      <Unknown index="1081"/>
+      <Unknown index="1082"/>
+      <Unknown index="1083"/>
+      <Unknown index="1084"/>
+      <Unknown index="1085"/>
+      <Unknown index="1086"/>
+      <Unknown index="1087"/>
+      <Unknown index="1088"/>
+      <Unknown index="1089"/>
+      <Unknown index="1090"/>
+      <Unknown index="1091"/>
+      <Unknown index="1092"/>
+      <Unknown index="1093"/>
+      <Unknown index="1094"/>
+      <Unknown index="1095"/>
+      <Unknown index="1096"/>
+      <Unknown index="1097"/>
+      <Unknown index="1098"/>
+      <Unknown index="1099"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

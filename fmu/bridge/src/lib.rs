@@ -147,6 +147,11 @@ impl Unit for Bridge {
                 return Ok(v.unwrap_or(0.0));
             }
         }
+        for c in 0..3u32 {
+            if let Some(k) = indexed(vr, vr::LOAD_AY + 100 * c, MAX_LOADS) {
+                return Ok(o.a.get(k).map_or(0.0, |a| a[c as usize]));
+            }
+        }
         for c in 0..4u32 {
             if let Some(s) = indexed(vr, vr::MID + 100 * c, MAX_SPANS) {
                 return Ok(o.mid.get(s).map_or(0.0, |m| m[c as usize]));

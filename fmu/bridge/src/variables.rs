@@ -55,6 +55,8 @@ pub mod vr {
     pub const LOAD_DY: u32 = 2000;
     /// Outputs `span[s].mid.dy` = MID + s; dz, ay, az at +100 each.
     pub const MID: u32 = 3000;
+    /// Outputs `load[k].ay`; az, ax follow at +100 each.
+    pub const LOAD_AY: u32 = 4000;
     /// Integer output n_dof.
     pub const N_DOF: u32 = 3900;
     /// Integer output steps.
@@ -139,6 +141,24 @@ const TRACK_OUT: [(&str, &str, &str); 8] = [
     ("wx", "rad/s", "Rate of rx at the fixed point x"),
     ("sy", "1", "Slope d(dy)/dx of the track at load[k].x"),
     ("sz", "1", "Slope d(dz)/dx of the track at load[k].x"),
+];
+
+const TRACK_ACC_OUT: [(&str, &str, &str); 3] = [
+    (
+        "ay",
+        "m/s2",
+        "Lateral acceleration of the track centre line at the fixed point x (material, no convective part)",
+    ),
+    (
+        "az",
+        "m/s2",
+        "Vertical acceleration of the track centre line at the fixed point x (material, no convective part)",
+    ),
+    (
+        "ax",
+        "rad/s2",
+        "Roll acceleration of the deck at the fixed point x",
+    ),
 ];
 
 const MID_OUT: [(&str, &str, &str); 4] = [
@@ -226,6 +246,16 @@ pub fn model_info() -> ModelInfo {
             ));
         }
     }
+    for (c, (name, unit, d)) in TRACK_ACC_OUT.iter().enumerate() {
+        for k in 1..=MAX_LOADS {
+            v.push(Variable::output(
+                format!("load[{k}].{name}"),
+                vr::LOAD_AY + 100 * c as u32 + k as u32,
+                unit,
+                *d,
+            ));
+        }
+    }
     for (c, (name, unit, d)) in MID_OUT.iter().enumerate() {
         for s in 1..=MAX_SPANS {
             v.push(Variable::output(
@@ -262,6 +292,7 @@ pub fn model_info() -> ModelInfo {
             UnitDefinition::new("m/s2", 0, 1, -2, 0),
             UnitDefinition::new("rad", 0, 0, 0, 1),
             UnitDefinition::new("rad/s", 0, 0, -1, 1),
+            UnitDefinition::new("rad/s2", 0, 0, -2, 1),
             UnitDefinition::new("1/rad", 0, 0, 0, -1),
             UnitDefinition::new("N", 1, 1, -2, 0),
             UnitDefinition::new("N/m", 1, 0, -2, 0),

@@ -53,6 +53,7 @@ fn reference(m: &Model, x: &[f64], track_y: f64, track_z: f64) -> Outputs {
             out.d.push([0.0; 3]);
             out.v.push([0.0; 3]);
             out.slope.push([0.0; 2]);
+            out.a.push([0.0; 3]);
             continue;
         };
         let dofs = track.element_dofs(&loc);
@@ -63,6 +64,8 @@ fn reference(m: &Model, x: &[f64], track_y: f64, track_z: f64) -> Outputs {
         out.v.push([vv - track_z * vr, vw + track_y * vr, vr]);
         out.slope
             .push([at(&u, &dofs, &w.v_slope), at(&u, &dofs, &w.w_slope)]);
+        let (av, aw, ar) = (at(&a, &dofs, &w.v), at(&a, &dofs, &w.w), at(&a, &dofs, &w.rx));
+        out.a.push([av - track_z * ar, aw + track_y * ar, ar]);
     }
     for s in 0..track.spans.len() {
         let loc = track.locate(track.midspan(s).unwrap()).unwrap();
@@ -89,7 +92,7 @@ fn rel(a: &[f64], b: &[f64]) -> f64 {
     }
 }
 
-/// The largest relative difference per output quantity (8 track, 4 midspan).
+/// The largest relative difference per output quantity (11 track, 4 midspan).
 fn worst(got: &Outputs, want: &Outputs, n_spans: usize) -> f64 {
     let mut w = 0.0f64;
     for c in 0..3 {
@@ -98,6 +101,9 @@ fn worst(got: &Outputs, want: &Outputs, n_spans: usize) -> f64 {
         w = w.max(rel(&g, &r));
         let g: Vec<f64> = got.v.iter().map(|d| d[c]).collect();
         let r: Vec<f64> = want.v.iter().map(|d| d[c]).collect();
+        w = w.max(rel(&g, &r));
+        let g: Vec<f64> = got.a.iter().map(|d| d[c]).collect();
+        let r: Vec<f64> = want.a.iter().map(|d| d[c]).collect();
         w = w.max(rel(&g, &r));
     }
     for c in 0..2 {
@@ -211,4 +217,38 @@ fn all_modes_under_wind_and_loads_reproduce_the_full_model() {
     }
     println!("{n_dof} modes against the full model: max relative difference {w:.2e}");
     assert!(w < 1e-6);
+}
+
+/// The track acceleration outputs are the Newmark accelerations at the track point: at a fixed x,
+/// average acceleration gives (v₁ − v₀)/h = (a₀ + a₁)/2 for dy, dz and rx (Bathe eq. 9.27 with
+/// γ = ½), full FE and modal alike; under lateral, vertical and torsional loads.
+#[test]
+fn track_accelerations_satisfy_the_newmark_velocity_update() {
+    for n_modes in [0, 40] {
+        let h = 1e-3;
+        let mut b = Bridge::with_params(Parameters {
+            dt_max: h,
+            ..windy(n_modes)
+        });
+        place(&mut b, 40.0);
+        b.init(&Environment::default()).unwrap();
+        let (mut worst, mut peak) = (0.0f64, [0.0f64; 3]);
+        for n in 1..=200 {
+            let (v0, a0) = (b.outputs.v[5], b.outputs.a[5]);
+            b.do_step((n - 1) as f64 * h, h, &NoLog).unwrap();
+            let (v1, a1) = (b.outputs.v[5], b.outputs.a[5]);
+            for c in 0..3 {
+                peak[c] = peak[c].max(a1[c].abs());
+                let lhs = (v1[c] - v0[c]) / h;
+                let rhs = 0.5 * (a0[c] + a1[c]);
+                worst = worst.max((lhs - rhs).abs() / a1[c].abs().max(1e-3 * peak[c]).max(1e-12));
+            }
+        }
+        println!("n_modes {n_modes}: peaks {peak:?}, worst relative residual {worst:.2e}");
+        assert!(
+            peak.iter().all(|p| *p > 0.0),
+            "the loads must move the track: {peak:?}"
+        );
+        assert!(worst < 1e-6, "n_modes {n_modes}: {worst:.2e}");
+    }
 }

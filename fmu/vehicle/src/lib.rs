@@ -16,7 +16,7 @@ use fmi2_export::{Environment, Log, ModelInfo, Unit, UnitError, UnitResult, Valu
 use serde::{Deserialize, Serialize};
 
 use model::{Inputs, Model, Outputs, Parameters};
-use variables::{vr, MAX_CARS, MAX_GANGWAYS, MAX_WHEELSETS};
+use variables::{vr, MAX_CARS, MAX_GANGWAYS, MAX_WHEELSETS, TRACK_INPUTS};
 
 /// The unit: parameters, inputs and (after initialisation) the model.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -80,9 +80,9 @@ impl Vehicle {
     }
 
     fn input_field(&mut self, vr: ValueReference) -> Option<&mut f64> {
-        for c in 0..8u32 {
-            if let Some(k) = indexed(vr, vr::TRACK + 100 * c, MAX_WHEELSETS) {
-                return Some(&mut self.inputs.track[k][c as usize]);
+        for c in 0..TRACK_INPUTS {
+            if let Some(k) = indexed(vr, vr::track(c), MAX_WHEELSETS) {
+                return Some(&mut self.inputs.track[k][c]);
             }
         }
         for c in 0..2u32 {
@@ -138,9 +138,9 @@ impl Unit for Vehicle {
         if let Some(v) = self.params.real(vr) {
             return Ok(v);
         }
-        for c in 0..8u32 {
-            if let Some(k) = indexed(vr, vr::TRACK + 100 * c, MAX_WHEELSETS) {
-                return Ok(self.inputs.track[k][c as usize]);
+        for c in 0..TRACK_INPUTS {
+            if let Some(k) = indexed(vr, vr::track(c), MAX_WHEELSETS) {
+                return Ok(self.inputs.track[k][c]);
             }
         }
         for c in 0..2u32 {
@@ -264,6 +264,7 @@ impl Unit for Vehicle {
             vr::VEHICLE_DATA => p.vehicle_data.clone(),
             vr::IRREGULARITY => p.irregularity.clone(),
             vr::CONTACT => p.contact.clone(),
+            vr::TRACK_ACCELERATION => p.track_acceleration.clone(),
             _ => return Err(no_variable("String", vr)),
         })
     }
@@ -275,6 +276,7 @@ impl Unit for Vehicle {
             vr::VEHICLE_DATA => &mut p.vehicle_data,
             vr::IRREGULARITY => &mut p.irregularity,
             vr::CONTACT => &mut p.contact,
+            vr::TRACK_ACCELERATION => &mut p.track_acceleration,
             _ => return Err(no_variable("String", vr)),
         };
         *f = value.to_string();

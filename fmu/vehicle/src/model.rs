@@ -73,6 +73,8 @@ pub struct Core {
     pub wind_speed: f64,
     /// Speed V, m/s.
     pub speed: f64,
+    /// Track accelerations from the inputs (`track_acceleration = input`), else differenced.
+    pub track_acc_input: bool,
 }
 
 /// Newmark state of one car's free DOFs.
@@ -189,6 +191,13 @@ impl Model {
             return Err(fail(format!(
                 "contact must be 'displacement' (displacement compatibility) or 'hertz', got '{}'",
                 p.contact
+            )));
+        }
+        if p.track_acceleration != "input" && p.track_acceleration != "difference" {
+            return Err(fail(format!(
+                "track_acceleration must be 'input' (the bridge's wheelset[k].track.ay/az/ax) or 'difference' \
+                 (backward difference of the track rates), got '{}'",
+                p.track_acceleration
             )));
         }
         let data = load_data(p, env, log)?;
@@ -318,6 +327,7 @@ impl Model {
             hertz,
             wind_speed: p.wind_speed,
             speed: p.speed,
+            track_acc_input: p.track_acceleration == "input",
         };
         let mut m = Self {
             core: Arc::new(core),
@@ -410,7 +420,7 @@ impl Model {
         for (k, row) in inputs.track.iter().enumerate() {
             for (c, v) in row.iter().enumerate() {
                 if !v.is_finite() {
-                    let name = ["dy", "dz", "rx", "vy", "vz", "wx", "sy", "sz"][c];
+                    let name = ["dy", "dz", "rx", "vy", "vz", "wx", "sy", "sz", "ay", "az", "ax"][c];
                     return Err(fail(format!(
                         "input wheelset[{}].track.{name} is {v}: track inputs must be finite",
                         k + 1
@@ -574,25 +584,8 @@ impl Model {
         let h = big_h / n as f64;
         let nm = Newmark::average_acceleration(h);
         let inv = self.inverse_effective(&nm)?;
-        // Track acceleration under the wheelset: backward difference of the material rates (vy, vz, wx)
-        // between communication points (the bridge gives no accelerations). The convective V·s part is
-        // left out: at the span joints the slope s jumps and V²w'' is an impulse (docs/validation.md §1).
         let rates = material_rates(inputs);
-        let track_acc: Vec<[f64; 3]> = if self.prev_h > 0.0 {
-            rates
-                .iter()
-                .zip(&self.prev_track_v)
-                .map(|(a, b)| {
-                    [
-                        (a[0] - b[0]) / self.prev_h,
-                        (a[1] - b[1]) / self.prev_h,
-                        (a[2] - b[2]) / self.prev_h,
-                    ]
-                })
-                .collect()
-        } else {
-            vec![[0.0; 3]; MAX_WHEELSETS]
-        };
+        let track_acc = self.track_acceleration(inputs, &rates);
         for s in 1..=n {
             let tau = s as f64 * h;
             for i in 0..self.core.cars.len() {
@@ -621,6 +614,29 @@ impl Model {
         self.prev_track_v = rates;
         self.prev_h = big_h;
         Ok(())
+    }
+
+    /// Track acceleration under each wheelset (material: at the fixed point, without the convective
+    /// V·s part, whose slope jumps at span joints make V²w'' an impulse, docs/validation.md §1.1): the
+    /// bridge's (`input`), or the backward difference of its rates between communication points.
+    fn track_acceleration(&self, inputs: &Inputs, rates: &[[f64; 3]]) -> Vec<[f64; 3]> {
+        if self.core.track_acc_input {
+            return inputs.track.iter().map(|t| [t[8], t[9], t[10]]).collect();
+        }
+        if self.prev_h <= 0.0 {
+            return vec![[0.0; 3]; MAX_WHEELSETS];
+        }
+        rates
+            .iter()
+            .zip(&self.prev_track_v)
+            .map(|(a, b)| {
+                [
+                    (a[0] - b[0]) / self.prev_h,
+                    (a[1] - b[1]) / self.prev_h,
+                    (a[2] - b[2]) / self.prev_h,
+                ]
+            })
+            .collect()
     }
 
     /// Number of free DOFs integrated.

@@ -11,6 +11,9 @@ pub const MAX_WHEELSETS: usize = 4 * MAX_CARS;
 /// Gangways the interface exposes.
 pub const MAX_GANGWAYS: usize = MAX_CARS - 1;
 
+/// Track inputs per wheelset: dy, dz, rx, vy, vz, wx, sy, sz, ay, az, ax.
+pub const TRACK_INPUTS: usize = 11;
+
 /// Value references.
 pub mod vr {
     /// Integer n_cars.
@@ -37,6 +40,19 @@ pub mod vr {
     pub const STOP_ON_LIFT_OFF: u32 = 17;
     /// Inputs `wheelset[k].track.dy` = TRACK + k; dz, rx, vy, vz, wx, sy, sz at +100 each.
     pub const TRACK: u32 = 1000;
+    /// Inputs `wheelset[k].track.ay` = TRACK_ACC + k; az, ax at +100 each.
+    pub const TRACK_ACC: u32 = 4000;
+    /// String track_acceleration.
+    pub const TRACK_ACCELERATION: u32 = 14;
+
+    /// Base reference of track input component `c` (the order of `Inputs::track`).
+    pub const fn track(c: usize) -> u32 {
+        if c < 8 {
+            TRACK + 100 * c as u32
+        } else {
+            TRACK_ACC + 100 * (c as u32 - 8)
+        }
+    }
     /// Inputs `gangway[j].Fy` = GANGWAY_F + j; Fz at +100.
     pub const GANGWAY_F: u32 = 1800;
     /// Outputs `wheelset[k].x` = WHEEL + k; Fy, Fz, Mx, Q_left, Q_right, P_left, P_right at +100 each.
@@ -69,7 +85,7 @@ fmi2_export::real_parameters! {
     wind.x_start = 31, "wind_x_start", "m", None, "x of the first wind station (the start of the station chain shared with the bridge)";
 }
 
-const TRACK_IN: [(&str, &str, &str); 8] = [
+const TRACK_IN: [(&str, &str, &str); TRACK_INPUTS] = [
     ("dy", "m", "Lateral displacement of the track centre line at wheelset[k].x (bridge load[k].dy)"),
     ("dz", "m", "Vertical displacement of the track centre line at wheelset[k].x, up positive (bridge load[k].dz)"),
     ("rx", "rad", "Track roll (cross-level rotation of the deck) at wheelset[k].x (bridge load[k].rx)"),
@@ -78,6 +94,9 @@ const TRACK_IN: [(&str, &str, &str); 8] = [
     ("wx", "rad/s", "Rate of rx (bridge load[k].wx)"),
     ("sy", "1", "Slope d(dy)/dx of the track at wheelset[k].x (bridge load[k].sy; optional, 0 if unconnected)"),
     ("sz", "1", "Slope d(dz)/dx of the track at wheelset[k].x (bridge load[k].sz; optional, 0 if unconnected)"),
+    ("ay", "m/s2", "Acceleration of dy at the fixed point x (bridge load[k].ay; used when track_acceleration = input)"),
+    ("az", "m/s2", "Acceleration of dz at the fixed point x (bridge load[k].az; used when track_acceleration = input)"),
+    ("ax", "rad/s2", "Acceleration of rx (bridge load[k].ax; used when track_acceleration = input)"),
 ];
 
 const WHEEL_OUT: [(&str, &str, &str); 8] = [
@@ -121,6 +140,7 @@ pub fn model_info() -> ModelInfo {
         Variable::parameter("vehicle_data", vr::VEHICLE_DATA, Value::String(p.vehicle_data.clone()), "Vehicle data file (TOML, see resources/crh2.toml); empty = the bundled CRH2 data"),
         Variable::parameter("irregularity", vr::IRREGULARITY, Value::String(p.irregularity.clone()), "Track irregularity: german_low, german_high or none"),
         Variable::parameter("contact", vr::CONTACT, Value::String(p.contact.clone()), "Wheel-rail model: displacement (displacement compatibility: the wheelsets follow the rail) or hertz (all 27 DOF free, Hertzian vertical contact with lift-off, linear Kalker creep and lateral contact stiffness)"),
+        Variable::parameter("track_acceleration", vr::TRACK_ACCELERATION, Value::String(p.track_acceleration.clone()), "Track acceleration under the wheelsets (their inertia, displacement contact): input (the bridge's material accelerations wheelset[k].track.ay/az/ax) or difference (backward difference of vy/vz/wx between communication points, for bridges that give no accelerations)"),
         Variable::parameter("wind_barrier", vr::WIND_BARRIER, Value::Boolean(p.wind_barrier), "Wind barrier on the bridge (selects the aerodynamic coefficients with or without barrier)"),
         Variable::parameter("buffeting", vr::BUFFETING, Value::Boolean(p.buffeting), "Add buffeting (seed eq. 6) from the shared fluctuating wind field to the steady wind (when wind_speed > 0)"),
         Variable::parameter("stop_on_lift_off", vr::STOP_ON_LIFT_OFF, Value::Boolean(p.stop_on_lift_off), "A wheel lift-off (hertz) or wheel unloading to P <= 0 (displacement) fails fmi2DoStep with its time and wheel, instead of a logged warning and going on"),
@@ -132,7 +152,7 @@ pub fn model_info() -> ModelInfo {
         for k in 1..=MAX_WHEELSETS {
             v.push(Variable::input(
                 format!("wheelset[{k}].track.{name}"),
-                vr::TRACK + 100 * c as u32 + k as u32,
+                vr::track(c) + k as u32,
                 0.0,
                 unit,
                 *d,
@@ -214,6 +234,7 @@ pub fn model_info() -> ModelInfo {
             UnitDefinition::new("m/s2", 0, 1, -2, 0),
             UnitDefinition::new("rad", 0, 0, 0, 1),
             UnitDefinition::new("rad/s", 0, 0, -1, 1),
+            UnitDefinition::new("rad/s2", 0, 0, -2, 1),
             UnitDefinition::new("N", 1, 1, -2, 0),
             UnitDefinition::new("N.m", 1, 2, -2, 0),
         ],

@@ -220,6 +220,16 @@ impl Modal {
         (u, v)
     }
 
+    /// Acceleration at the 10 DOFs of the element at `loc` for modal q̈.
+    pub(super) fn element_accelerations(&self, loc: &Location, qdd: &[f64]) -> [f64; 10] {
+        let g = self.first_node(loc);
+        let mut a = [0.0; 10];
+        for (i, g) in [g, g + 1].into_iter().enumerate() {
+            a[5 * i..5 * i + 5].copy_from_slice(&self.node_values(g, qdd, qdd).0);
+        }
+        a
+    }
+
     /// Midspan dy, dz, ay, az of span `s` (zeros if it has no midspan) for modal (q, q̈).
     pub(super) fn midspan(&self, s: usize, q: &[f64], qdd: &[f64]) -> [f64; 4] {
         match self.mid.get(s) {

@@ -46,6 +46,8 @@ pub struct Outputs {
     pub v: Vec<[f64; 3]>,
     /// Track slopes ∂dy/∂x, ∂dz/∂x per load.
     pub slope: Vec<[f64; 2]>,
+    /// Track acceleration ay, az, ẇx per load (∂²/∂t² at fixed x).
+    pub a: Vec<[f64; 3]>,
     /// Midspan dy, dz, ay, az per span (deck centroid).
     pub mid: Vec<[f64; 4]>,
 }
@@ -146,6 +148,7 @@ impl Model {
         out.d.resize(MAX_LOADS, [0.0; 3]);
         out.v.resize(MAX_LOADS, [0.0; 3]);
         out.slope.resize(MAX_LOADS, [0.0; 2]);
+        out.a.resize(MAX_LOADS, [0.0; 3]);
         out.mid.resize(MAX_SPANS, [0.0; 4]);
         for k in 0..MAX_LOADS {
             self.load_outputs(inputs, k, out);
@@ -184,6 +187,7 @@ impl Model {
             out.d[k] = [0.0; 3];
             out.v[k] = [0.0; 3];
             out.slope[k] = [0.0; 2];
+            out.a[k] = [0.0; 3];
             return;
         };
         let dofs = track.element_dofs(&loc);
@@ -207,6 +211,21 @@ impl Model {
             interpolate(&dofs, &w.v_slope, &u),
             interpolate(&dofs, &w.w_slope, &u),
         ];
+        let a = self.element_accelerations(&loc, &dofs);
+        let (av, aw, ar) = (
+            interpolate(&dofs, &w.v, &a),
+            interpolate(&dofs, &w.w, &a),
+            interpolate(&dofs, &w.rx, &a),
+        );
+        out.a[k] = [av - zt * ar, aw + yt * ar, ar];
+    }
+
+    /// Acceleration at the 10 DOFs of the element at `loc` (0 where fixed).
+    fn element_accelerations(&self, loc: &Location, dofs: &[Option<usize>; 10]) -> [f64; 10] {
+        match &self.core.modal {
+            Some(md) => md.element_accelerations(loc, &self.state.a),
+            None => dofs.map(|d| d.map_or(0.0, |d| self.state.a[d])),
+        }
     }
 }
 

@@ -4,7 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use dynamics::wind::WindSite;
 
-use crate::variables::{MAX_GANGWAYS, MAX_WHEELSETS};
+use crate::variables::{MAX_GANGWAYS, MAX_WHEELSETS, TRACK_INPUTS};
 
 /// x reported for wheelsets beyond `n_cars` (parked far behind the train, with zero forces), m.
 pub const PARKED_X: f64 = -1.0e4;
@@ -49,6 +49,8 @@ pub struct Parameters {
     pub wind: WindSite,
     /// Wheel–rail model: `displacement` (displacement compatibility) or `hertz`.
     pub contact: String,
+    /// Track acceleration under the wheelsets: `input` (from the bridge) or `difference`.
+    pub track_acceleration: String,
     /// Largest internal step, s.
     pub dt_max: f64,
     /// A wheel lift-off (or unloading to P ≤ 0) is an error instead of a warning.
@@ -74,6 +76,7 @@ impl Default for Parameters {
             buffeting: true,
             wind: WindSite::default(),
             contact: "displacement".into(),
+            track_acceleration: "difference".into(),
             dt_max: 1e-3,
             stop_on_lift_off: false,
         }
@@ -83,8 +86,8 @@ impl Default for Parameters {
 /// Inputs held over a communication step.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Inputs {
-    /// Per wheelset: track dy, dz, rx, vy, vz, wx, sy, sz.
-    pub track: Vec<[f64; 8]>,
+    /// Per wheelset: track dy, dz, rx, vy, vz, wx, sy, sz, ay, az, ax.
+    pub track: Vec<[f64; TRACK_INPUTS]>,
     /// Per gangway: Fy, Fz on car j+1's front end, N.
     pub gangway: Vec<[f64; 2]>,
 }
@@ -92,7 +95,7 @@ pub struct Inputs {
 impl Default for Inputs {
     fn default() -> Self {
         Self {
-            track: vec![[0.0; 8]; MAX_WHEELSETS],
+            track: vec![[0.0; TRACK_INPUTS]; MAX_WHEELSETS],
             gangway: vec![[0.0; 2]; MAX_GANGWAYS],
         }
     }
