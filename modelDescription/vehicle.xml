@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="vehicle" guid="{c0d2d9f9-579a-5fc3-8be2-284ea74d25a4}" description="CRH2-type train of up to 16 cars (27 DOF each: body, 2 bogies, 4 wheelsets) with linear suspensions, displacement-compatible wheel-rail interaction, German track irregularity, crosswind with buffeting and the safety indices of seed 001" version="0.1.0" generationTool="railcosim fmi2-export" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="vehicle" guid="{d24a42bf-8129-5514-bc9c-e34cf3f0795e}" description="CRH2-type train of up to 16 cars (27 DOF each: body, 2 bogies, 4 wheelsets) with linear suspensions, displacement-compatible wheel-rail interaction, German track irregularity, crosswind with buffeting and the safety indices of seed 001" version="0.1.0" generationTool="railcosim fmi2-export" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="vehicle" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -77,7 +77,7 @@
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="track_acceleration" valueReference="14" description="Track acceleration under the wheelsets (their inertia, displacement contact): input (the bridge&apos;s material accelerations wheelset[k].track.ay/az/ax) or difference (backward difference of vy/vz/wx between communication points, for bridges that give no accelerations)" causality="parameter" variability="fixed" initial="exact">
-      <String start="input"/>
+      <String start="difference"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="wind_barrier" valueReference="15" description="Wind barrier on the bridge (selects the aerodynamic coefficients with or without barrier)" causality="parameter" variability="fixed" initial="exact">
