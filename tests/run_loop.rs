@@ -339,3 +339,33 @@ fn a_diverging_iteration_is_detected_at_the_sweep_that_exceeds_the_divergence_fa
         [1.0, 3.0, 7.0, 15.0, 31.0]
     );
 }
+
+/// A coupled value that becomes non-finite is never taken as converged: with the return link's
+/// offset +∞ the change ∞ − g scales to ∞/∞ = NaN, which must count as not converged (not be dropped
+/// by a maximum) and end the step as a divergence at its first sweep (non-finite outputs at the
+/// communication points are gone past, so the iteration's own test is what is checked).
+#[test]
+fn a_non_finite_coupled_value_is_a_divergence_not_convergence() {
+    let fmu = feedthrough();
+    let mut system = System::builder("loop")
+        .component("a", &fmu)
+        .component("b", &fmu)
+        .connect("a.Float64_continuous_output", "b.Float64_continuous_input")
+        .connect("b.Float64_continuous_output", "a.Float64_continuous_input")
+        .build()
+        .unwrap();
+    system.connections[1].transformation.offset = f64::INFINITY;
+    let (error, _) = simulate(
+        &system,
+        &mut Iterative::new(IterativeOptions::default()),
+        &settings(0.0, 0.2, 0.1, OnFault::Continue),
+        &[],
+    );
+    match error {
+        Err(RunError::Diverged { time, iterations, .. }) => {
+            assert_eq!((time, iterations), (0.0, 1));
+        }
+        Err(e) => panic!("expected a divergence at the first sweep, got {e}"),
+        Ok(_) => panic!("a run with an infinite coupled value must not succeed"),
+    }
+}

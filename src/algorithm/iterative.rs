@@ -355,7 +355,13 @@ impl Algorithm for Iterative {
                 let r = new - self.guess[i];
                 self.residual.push(r);
                 self.x_tilde.push(new);
-                residual = f64::max(residual, r.abs() / (atol + rtol * new.abs()));
+                let scaled = r.abs() / (atol + rtol * new.abs());
+                // A NaN change (∞ − ∞, ∞/∞) is no convergence: f64::max would drop it.
+                residual = if scaled.is_nan() {
+                    f64::INFINITY
+                } else {
+                    residual.max(scaled)
+                };
                 change = if r.is_finite() {
                     change.max(r.abs())
                 } else {

@@ -257,12 +257,10 @@ impl Dopri5 {
         let mut reject = false;
         let mut fac_old: f64 = 1e-4;
         while self.t < t_end {
-            let clipped = clip && self.t + h >= t_end - 1e-12 * t_end.abs().max(1.0);
-            let h_try = if clipped {
-                t_end - self.t
-            } else {
-                h.min(self.tol.h_max)
-            };
+            // The largest step bounds the trial step before the end check (as in Hairer's DOPRI5).
+            let h_capped = h.min(self.tol.h_max);
+            let clipped = clip && self.t + h_capped >= t_end - 1e-12 * t_end.abs().max(1.0);
+            let h_try = if clipped { t_end - self.t } else { h_capped };
             if h_try.abs() <= 1e-14 * self.t.abs().max(1.0) {
                 return Err(DopriError::StepTooSmall { t: self.t });
             }

@@ -60,3 +60,25 @@ fn a_step_ending_just_short_of_t_end_is_stretched_onto_it() {
     assert_eq!(d.stats().accepted, before + 1, "one step, no sliver after it");
     assert!((d.y()[0] - t_end).abs() < 1e-12 * t_end);
 }
+
+/// The largest step also bounds the last step onto t_end. ẏ = 1, y(0) = 0, h_max = 0.3, to t = 1: HINIT
+/// gives 10⁻⁴ (d0 = 0 ⇒ h₀ = 10⁻⁶; h₁ = (0.01/10⁹)^{1/5} ≈ 0.0063; min(100·h₀, h₁)), the exact problem
+/// grows each step tenfold (the factor's bound 10): 10⁻⁴, 10⁻³, 10⁻², 0.1 (t = 0.1111), then 0.3, 0.3 and
+/// the remainder 0.2889 — 7 steps. Taking the whole remainder 0.8889 at once would be 5.
+#[test]
+fn the_last_step_onto_t_end_respects_the_largest_step() {
+    let tol = Tolerances {
+        rtol: 1e-6,
+        atol: 1e-9,
+        h_max: 0.3,
+    };
+    let mut d = Dopri5::new(0.0, vec![0.0], tol);
+    d.advance_to(&Clock, 1.0).unwrap();
+    assert_eq!(d.t(), 1.0);
+    assert_eq!(
+        d.stats().accepted,
+        7,
+        "steps 1e-4, 1e-3, 1e-2, 0.1, 0.3, 0.3, 0.2889"
+    );
+    assert!((d.y()[0] - 1.0).abs() < 1e-12);
+}
