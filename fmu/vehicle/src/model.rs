@@ -586,10 +586,13 @@ impl Model {
         let inv = self.inverse_effective(&nm)?;
         let rates = material_rates(inputs);
         let track_acc = self.track_acceleration(inputs, &rates);
+        let mut kin = Vec::with_capacity(self.core.cars.len());
         for s in 1..=n {
             let tau = s as f64 * h;
+            kin.clear();
             for i in 0..self.core.cars.len() {
-                let (q, qd, _) = self.wheelsets(i, inputs, tau, &track_acc);
+                kin.push(self.wheelsets(i, inputs, tau, &track_acc));
+                let (q, qd, _) = kin[i];
                 let f_ext = self.external(i, inputs, tau);
                 let core = &self.core;
                 let km = &core.kinds[core.cars[i].kind];
@@ -608,7 +611,7 @@ impl Model {
                 st.u = u_new;
             }
             self.steps += 1;
-            self.evaluate(inputs, tau, &track_acc, s == n);
+            self.evaluate_with(inputs, tau, &kin, s == n);
         }
         self.time = t_end;
         self.prev_track_v = rates;

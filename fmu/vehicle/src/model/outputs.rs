@@ -44,6 +44,14 @@ pub struct Outputs {
 impl Model {
     /// Wheel forces, safety maxima and (if `publish`) all outputs at time self.time + tau.
     pub(super) fn evaluate(&mut self, inputs: &Inputs, tau: f64, acc: &[[f64; 3]], publish: bool) {
+        let kin: Vec<_> = (0..self.core.cars.len())
+            .map(|i| self.wheelsets(i, inputs, tau, acc))
+            .collect();
+        self.evaluate_with(inputs, tau, &kin, publish);
+    }
+
+    /// As [`Model::evaluate`], with the wheelsets' (q, q̇, q̈) per car at that time already known.
+    pub(super) fn evaluate_with(&mut self, inputs: &Inputs, tau: f64, kin: &[(Vw, Vw, Vw)], publish: bool) {
         let n_cars = self.core.cars.len();
         if self.outputs.wheel.is_empty() {
             self.outputs.wheel = (0..MAX_WHEELSETS)
@@ -59,7 +67,7 @@ impl Model {
         let g = self.core.data.general.clone();
         let t = self.time + tau;
         for i in 0..n_cars {
-            let (q, qd, qdd) = self.wheelsets(i, inputs, tau, acc);
+            let (q, qd, qdd) = kin[i];
             let core = self.core.clone();
             let car = &core.cars[i];
             let km = &core.kinds[car.kind];
