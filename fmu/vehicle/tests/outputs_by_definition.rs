@@ -128,3 +128,35 @@ fn gangway_displacement_is_the_relative_motion_of_the_car_ends() {
     assert_eq!(half, 12.85, "head car 25.7 m");
     std::fs::remove_file(&path).unwrap();
 }
+
+/// Wheelsets beyond n_cars are parked at x = −10000 m with no force (the variable's documented value),
+/// read through the FMI getter after initialisation and after a step; the train's own are on the track.
+#[test]
+fn wheelsets_beyond_the_train_are_parked_far_off_the_bridge() {
+    use fmi2_export::Unit;
+    use vehicle::variables::vr;
+    let mut v = car("displacement", 1, "M", 0.0);
+    for stepped in [false, true] {
+        if stepped {
+            v.advance(1e-3, &NoLog).unwrap();
+        }
+        for k in [5u32, 64] {
+            assert_eq!(
+                v.get_real(vr::WHEEL + k).unwrap(),
+                -10000.0,
+                "wheelset {k}, stepped {stepped}"
+            );
+            for c in 1..4 {
+                assert_eq!(
+                    v.get_real(vr::WHEEL + 100 * c + k).unwrap(),
+                    0.0,
+                    "force {c} of wheelset {k}"
+                );
+            }
+        }
+        assert!(
+            v.get_real(vr::WHEEL + 1).unwrap() > -100.0,
+            "wheelset 1 is on the track"
+        );
+    }
+}
