@@ -238,16 +238,51 @@ fn the_hertz_branch_refuses_a_step_that_is_not_forward() {
     }
 }
 
+/// Σm·z of the car relative to its static state (body and bogies from the free DOFs, wheelsets from
+/// the published loads through the Hertz law, z_wc = z_rail − (G·P^{2/3} − δ_s), averaged over the two
+/// wheels) and the net vertical force ΣP − M·g, at the model's current time. `rail(k)` is the mean
+/// rail height under wheelset k.
+fn vertical_momentum_terms(v: &Vehicle, rail: impl Fn(usize) -> f64) -> (f64, f64) {
+    let m = v.model().unwrap();
+    let u = m.free_displacement(0).unwrap();
+    let ds = compression(P_STATIC);
+    let mut mz = M_BODY * u[1] + M_BOGIE * (u[6] + u[11]);
+    let mut force = -(M_BODY + 2.0 * M_BOGIE + 4.0 * M_WHEELSET) * G;
+    for k in 0..4 {
+        let w = &m.outputs().wheel[k];
+        let mut zw = 0.0;
+        for side in 0..2 {
+            assert!(w.p[side] > 0.0, "the wheels stay on the rail");
+            zw += 0.5 * (rail(k) - (compression(w.p[side]) - ds));
+            force += w.p[side];
+        }
+        mz += M_WHEELSET * zw;
+    }
+    (mz, force)
+}
+
+/// Largest |(4/h²)(Z_{n+1} − 2Z_n + Z_{n−1}) − (F_{n+1} + 2F_n + F_{n−1})| over a series of (Σm·z, F).
+fn three_point_residual(series: &[(f64, f64)], h: f64) -> f64 {
+    let mut worst = 0.0f64;
+    for n in 1..series.len() - 1 {
+        let (a, b, c) = (series[n - 1], series[n], series[n + 1]);
+        let lhs = 4.0 / (h * h) * (c.0 - 2.0 * b.0 + a.0);
+        let rhs = c.1 + 2.0 * b.1 + a.1;
+        worst = worst.max((lhs - rhs).abs());
+    }
+    worst
+}
+
 /// Under Newmark's average acceleration every DOF obeys u_{n+1} − 2u_n + u_{n−1} =
 /// (h²/4)(a_{n+1} + 2a_n + a_{n−1}); summed with the masses over the vertical DOFs (a rigid vertical
 /// translation deforms no suspension element) the accelerations are Newton's law for the car,
-/// Σm·a_z = ΣP − M·g, with P the converged wheel loads. Wheelset heights from the published loads
-/// through the Hertz law: z_wc = z_rail − (G·P^{2/3} − δ_s).
+/// Σm·a_z = ΣP − M·g, with P the converged wheel loads. The dip's rate is fed half as the material
+/// rate vz, half as V·sz: the rail height moves along the wheelset at vz + V·sz.
 #[test]
 fn converged_wheel_loads_satisfy_the_car_vertical_momentum_balance() {
     let h = 1e-3;
     let mut v = hertz_car("none", h);
-    // A cosine dip of 0.3 mm over 40 ms under the leading wheelset (rate = its slope).
+    // A cosine dip of 0.3 mm over 40 ms under the leading wheelset.
     let (depth, len, t0) = (0.3e-3, 0.04, 0.01);
     let dip = |t: f64| -> (f64, f64) {
         if (t0..t0 + len).contains(&t) {
@@ -260,52 +295,77 @@ fn converged_wheel_loads_satisfy_the_car_vertical_momentum_balance() {
             (0.0, 0.0)
         }
     };
-    let ds = compression(P_STATIC);
-    let masses = [M_BODY, M_BOGIE, M_BOGIE];
-    let total_mass = M_BODY + 2.0 * M_BOGIE + 4.0 * M_WHEELSET;
-    // (Σ m·z relative to the static state, ΣP − M g) after each step.
     let mut series = Vec::new();
     let mut deepest = 0.0f64;
     for s in 0..120 {
-        let t = s as f64 * h;
-        let (z, vz) = dip(t);
+        let (z, rate) = dip(s as f64 * h);
         v.inputs.track[0][1] = z;
-        v.inputs.track[0][4] = vz;
+        v.inputs.track[0][4] = 0.5 * rate;
+        v.inputs.track[0][7] = 0.5 * rate / V;
         v.advance((s + 1) as f64 * h, &NoLog).unwrap();
-        let m = v.model().unwrap();
-        let u = m.free_displacement(0).unwrap();
-        let mut mz = masses[0] * u[1] + masses[1] * u[6] + masses[2] * u[11];
-        let mut force = -total_mass * G;
-        for k in 0..4 {
-            let w = &m.outputs().wheel[k];
-            // The rail under wheelset k at the end of the step: dz extrapolated with its rate.
-            let rail = if k == 0 { z + vz * h } else { 0.0 };
-            let mut zw = 0.0;
-            for side in 0..2 {
-                assert!(w.p[side] > 0.0, "the wheels stay on the rail");
-                zw += 0.5 * (rail - (compression(w.p[side]) - ds));
-                force += w.p[side];
+        // The rail under wheelset 0 at the end of the step: dz extrapolated with vz + V·sz.
+        series.push(vertical_momentum_terms(&v, |k| {
+            if k == 0 {
+                z + rate * h
+            } else {
+                0.0
             }
-            mz += M_WHEELSET * zw;
-            deepest = deepest.max((w.p[0] - P_STATIC).abs());
-        }
-        series.push((mz, force));
+        }));
+        let p = v.model().unwrap().outputs().wheel[0].p[0];
+        deepest = deepest.max((p - P_STATIC).abs());
     }
     assert!(
         deepest > 0.1 * P_STATIC,
         "the dip loads the wheels: |ΔP| up to {deepest} N"
     );
-    let mut worst = 0.0f64;
-    for n in 1..series.len() - 1 {
-        let (a, b, c) = (series[n - 1], series[n], series[n + 1]);
-        let lhs = 4.0 / (h * h) * (c.0 - 2.0 * b.0 + a.0);
-        let rhs = c.1 + 2.0 * b.1 + a.1;
-        worst = worst.max((lhs - rhs).abs());
-    }
+    let worst = three_point_residual(&series, h);
     // Converged to |Δu| ≤ 1e-13·(1 + |u|) m: k_H·1e-13 ≈ 1e-4 N per wheel; roundoff of Σm·z
     // (≈ 1e-13 kg·m) times 4/h² ≈ 4e-7 N. 0.05 N is a wide margin over both.
     println!("momentum residual up to {worst:.3e} N, |ΔP| up to {deepest:.0} N");
     assert!(worst < 0.05, "momentum residual up to {worst} N");
+}
+
+/// The Hertz start on an irregular track: at rest on the rails (net force ΣP − M·g = 0), the
+/// wheelsets moving with the rail, so the car's vertical momentum is Π_0 = m_w·V·Σ z_v′(x_j); the
+/// first step then obeys the Newmark update M(Z_1 − Z_0) = h·Π_0 + (h²/4)(F_0 + F_1) (the initial
+/// accelerations from the equation of motion), and the later steps the three-point relation.
+#[test]
+fn the_hertz_start_carries_the_rails_momentum_into_the_first_step() {
+    let h = 1e-3;
+    let mut v = hertz_car("german_high", h);
+    let xs: Vec<f64> = v.model().unwrap().outputs().wheel[..4]
+        .iter()
+        .map(|w| w.x)
+        .collect();
+    let rail_at = |v: &Vehicle, k: usize| {
+        let m = v.model().unwrap();
+        m.core()
+            .profile
+            .as_ref()
+            .unwrap()
+            .sample(m.outputs().wheel[k].x)
+            .r[0]
+    };
+    let profile = v.model().unwrap().core().profile.clone().unwrap();
+    let momentum: f64 = xs.iter().map(|&x| M_WHEELSET * V * profile.sample(x).d1[0]).sum();
+    let mut series = vec![vertical_momentum_terms(&v, |k| rail_at(&v, k))];
+    for s in 1..=60 {
+        v.advance(s as f64 * h, &NoLog).unwrap();
+        series.push(vertical_momentum_terms(&v, |k| rail_at(&v, k)));
+    }
+    let (z0, f0) = series[0];
+    let (z1, f1) = series[1];
+    assert!(f0.abs() < 1e-8 * WEIGHT, "static start: ΣP − Mg = {f0} N");
+    assert!(
+        momentum.abs() * h > 1e-3,
+        "the rails move: Π_0 = {momentum} kg·m/s"
+    );
+    // In force units, (4/h²)(Z_1 − Z_0 − h·Π_0) = F_0 + F_1; roundoff as in the three-point relation.
+    let first = 4.0 / (h * h) * (z1 - z0 - h * momentum) - (f0 + f1);
+    let worst = three_point_residual(&series, h);
+    println!("first step residual {first:.3e} N, later {worst:.3e} N (Π_0 = {momentum:.2} kg·m/s)");
+    assert!(first.abs() < 0.05, "first step: residual {first} N");
+    assert!(worst < 0.05, "later steps: residual {worst} N");
 }
 
 /// The bundled data with derivative coefficients dC/dα ≠ 0 on the barrier head car.
