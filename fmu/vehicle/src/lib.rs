@@ -49,7 +49,7 @@ impl Vehicle {
 
     /// Build the model from the parameters (plain-Rust use).
     pub fn init(&mut self, env: &Environment, log: &dyn Log) -> UnitResult<()> {
-        self.model = Some(Box::new(Model::new(&self.params, env, log)?));
+        self.model = Some(Box::new(Model::new(&self.params, &self.inputs, env, log)?));
         Ok(())
     }
 

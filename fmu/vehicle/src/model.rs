@@ -156,7 +156,7 @@ pub fn load_data(p: &Parameters, env: &Environment, log: &dyn Log) -> UnitResult
 
 impl Model {
     /// Validate the parameters, read the data and build the model at `env.start_time`.
-    pub fn new(p: &Parameters, env: &Environment, log: &dyn Log) -> UnitResult<Self> {
+    pub fn new(p: &Parameters, inputs: &Inputs, env: &Environment, log: &dyn Log) -> UnitResult<Self> {
         if !(1..=MAX_CARS as i32).contains(&p.n_cars) {
             return Err(fail(format!("n_cars must be 1 … {MAX_CARS}, got {}", p.n_cars)));
         }
@@ -343,16 +343,17 @@ impl Model {
             full: Vec::new(),
             hcache: Vec::new(),
         };
-        let inputs = Inputs::default();
-        m.check_inputs(&inputs)?;
-        m.prev_track_v = material_rates(&inputs);
-        m.init_static(&inputs)?;
-        m.init_accelerations(&inputs);
+        // The start on the track as the inputs give it at initialisation (FMI: inputs set in
+        // initialisation mode hold at the start time), in quasi-static equilibrium.
+        m.check_inputs(inputs)?;
+        m.prev_track_v = material_rates(inputs);
+        m.init_static(inputs)?;
+        m.init_accelerations(inputs);
         if m.core.hertz.is_some() {
-            m.init_hertz(&inputs)?;
+            m.init_hertz(inputs)?;
         }
         let zero = vec![[0.0; 3]; MAX_WHEELSETS];
-        m.evaluate(&inputs, 0.0, &zero, true);
+        m.evaluate(inputs, 0.0, &zero, true);
         Ok(m)
     }
 

@@ -203,3 +203,43 @@ fn the_irregularity_moves_the_wheelsets_as_the_same_rail_given_as_track_inputs()
     assert!(e1 < 1e-2 * peak, "built-in vs fed: {e1} N of {peak} N");
     assert!(e2 < 0.6 * e1, "first order in h: {e2} N vs {e1} N");
 }
+
+/// Track inputs set before initialisation (FMI: inputs set in initialisation mode hold at the start
+/// time) are the track the car starts on in equilibrium: a track raised by 2 mm and shifted by 1 mm
+/// carries the car rigidly, so the wheel forces equal the flat track's from the start, with no jolt.
+#[test]
+fn the_car_starts_in_equilibrium_on_the_track_given_at_initialisation() {
+    let env = Environment {
+        stop_time: Some(10.0),
+        ..Environment::default()
+    };
+    let params = Parameters {
+        n_cars: 1,
+        formation: "M".into(),
+        irregularity: "none".into(),
+        ..Parameters::default()
+    };
+    let mut flat = Vehicle::with_params(params.clone());
+    let mut offset = Vehicle::with_params(params);
+    for k in 0..4 {
+        offset.inputs.track[k][0] = 1e-3;
+        offset.inputs.track[k][1] = 2e-3;
+    }
+    flat.init(&env, &NoLog).unwrap();
+    offset.init(&env, &NoLog).unwrap();
+    let mut worst = 0.0f64;
+    for n in 1..=50 {
+        flat.advance(n as f64 * 1e-3, &NoLog).unwrap();
+        offset.advance(n as f64 * 1e-3, &NoLog).unwrap();
+        worst = worst.max(force_difference(&outputs(&flat), &outputs(&offset)));
+    }
+    assert!(worst < 1e-6, "wheel forces differ by {worst} N");
+    let (a, b) = (
+        flat.model().unwrap().body_displacement(0).unwrap(),
+        offset.model().unwrap().body_displacement(0).unwrap(),
+    );
+    assert!(
+        (b[1] - a[1] - 2e-3).abs() < 1e-12 && (b[0] - a[0] - 1e-3).abs() < 1e-12,
+        "{a:?} {b:?}"
+    );
+}
