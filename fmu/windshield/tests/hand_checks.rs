@@ -516,3 +516,24 @@ fn rk45_with_all_nine_bundled_modes_follows_the_closed_form_step_response() {
         }
     }
 }
+
+/// An infinite pressure on the right part's point 1 makes that part's y_1 non-finite first (state
+/// layout per side: y_1…y_n, ẏ_1…ẏ_n): the error names the right part, mode 1, while the left stays finite.
+#[test]
+fn a_non_finite_state_is_reported_with_its_part_and_mode() {
+    let dir = tempfile::tempdir().unwrap();
+    write_data(dir.path());
+    let par = Parameters {
+        load_source: "inputs".into(),
+        ..params(dir.path())
+    };
+    let mut model = Model::new(&par, &env(0.0), &NoLog).unwrap();
+    let mut u = inputs(&[[150.0, -80.0, 220.0], [0.0; 3]]);
+    u.p[1][0] = f64::INFINITY;
+    let e = model.step(1e-3, &u, &par).unwrap_err().to_string();
+    assert!(e.contains("right part, mode 1, y = "), "{e}");
+    assert!(
+        (0..N).all(|i| model.q(0, i).is_finite()),
+        "the left part is untouched"
+    );
+}
