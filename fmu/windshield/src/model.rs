@@ -406,7 +406,10 @@ impl Model {
                 scale: p.synthetic_scale,
                 t0: env.start_time,
             };
-            Some(SyntheticLoad::new(spec, &data, &proj, surface).map_err(fail)?)
+            let mut s = SyntheticLoad::new(spec, &data, &proj, surface).map_err(fail)?;
+            // Samples for the start time, so the outputs read before the first step include the load.
+            s.ensure(env.start_time);
+            Some(s)
         } else {
             None
         };

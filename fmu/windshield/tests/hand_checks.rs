@@ -537,3 +537,35 @@ fn a_non_finite_state_is_reported_with_its_part_and_mode() {
         "the left part is untouched"
     );
 }
+
+/// The outputs read right after initialisation include the synthetic load: at 97 m/s with the state
+/// at rest, Fy at t0 equals its limit after a first step of 1 ns (the state moves by ≈ a·dt², the
+/// load by ṗ·1 ns), also with a start time other than 0. (The steady part alone gives Fy = 0 here:
+/// equal on both sides; the fluctuation, independent per side, does not.)
+#[test]
+fn the_force_read_at_the_start_time_includes_the_synthetic_load() {
+    let dir = tempfile::tempdir().unwrap();
+    write_data(dir.path());
+    let par = Parameters {
+        load_source: "synthetic".into(),
+        ..params(dir.path())
+    };
+    let u = Inputs {
+        speed: 97.0,
+        ..Inputs::default()
+    };
+    for t0 in [0.0, 0.37] {
+        let mut model = Model::new(&par, &env(t0), &NoLog).unwrap();
+        let (at_start, _) = model.forces(&u, &par);
+        model.step(t0 + 1e-9, &u, &par).unwrap();
+        let (after, _) = model.forces(&u, &par);
+        assert!(
+            after.abs() > 1.0,
+            "the steady load must move the gangway: {after} N"
+        );
+        assert!(
+            (at_start - after).abs() < 1e-6 * after.abs(),
+            "t0 = {t0}: {at_start} N at the start, {after} N after 1 ns"
+        );
+    }
+}
