@@ -66,8 +66,7 @@ impl Model {
         }
         let g = self.core.data.general.clone();
         let t = self.time + tau;
-        for i in 0..n_cars {
-            let (q, qd, qdd) = kin[i];
+        for (i, &(q, qd, qdd)) in kin.iter().enumerate().take(n_cars) {
             let core = self.core.clone();
             let car = &core.cars[i];
             let km = &core.kinds[car.kind];
