@@ -352,8 +352,8 @@ impl Model {
         if m.core.hertz.is_some() {
             m.init_hertz(inputs)?;
         }
-        let zero = vec![[0.0; 3]; MAX_WHEELSETS];
-        m.evaluate(inputs, 0.0, &zero, true);
+        let acc = m.track_acceleration(inputs, &m.prev_track_v);
+        m.evaluate(inputs, 0.0, &acc, true);
         Ok(m)
     }
 
