@@ -640,8 +640,9 @@ mod tests {
             SampledLoad::from_record(&rec, &data, &proj, surface(), false, "p.csv").unwrap()
         };
         let uniform = record(0.0);
-        let dt = uniform.uniform_dt.unwrap(); // equally spaced samples are uniform
-                                              // span/(n − 1) = 1999·5e-5/1999 up to the rounding of the decimal times.
+        // Equally spaced samples are uniform, dt = span/(n − 1) = 1999·5e-5/1999 up to the rounding
+        // of the decimal times.
+        let dt = uniform.uniform_dt.unwrap();
         assert!((dt - 5e-5).abs() < 1e-18, "dt = {dt:e}");
         assert_eq!(
             record(1e-6).uniform_dt,
