@@ -283,6 +283,21 @@ fn iterative_coupling_refuses_a_unit_that_cannot_save_its_state() {
     assert_eq!(summary.unwrap().steps, 2, "outside the group it only steps");
 }
 
+/// Two Feedthroughs in a loop, b's output entering a as factor·y + offset.
+fn feedthrough_loop(factor: f64, offset: f64) -> System {
+    let fmu = feedthrough();
+    let mut system = System::builder("loop")
+        .component("a", &fmu)
+        .component("b", &fmu)
+        .connect("a.Float64_continuous_output", "b.Float64_continuous_input")
+        .connect("b.Float64_continuous_output", "a.Float64_continuous_input")
+        .build()
+        .unwrap();
+    system.connections[1].transformation.factor = factor;
+    system.connections[1].transformation.offset = offset;
+    system
+}
+
 /// Two Feedthroughs in a loop, b's output entering a as 2·y + 1: one Gauss–Seidel sweep maps the
 /// guess g to 2g + 1, so the change r = g + 1 of the iterated value doubles exactly from sweep to
 /// sweep (the relaxed guess g + r = 2g + 1 has change 2r). With the divergence factor 10⁶ the 21st
@@ -292,16 +307,7 @@ fn iterative_coupling_refuses_a_unit_that_cannot_save_its_state() {
 /// from y(0) = 1: 1, 3, 7, 15, 31.
 #[test]
 fn a_diverging_iteration_is_detected_at_the_sweep_that_exceeds_the_divergence_factor() {
-    let fmu = feedthrough();
-    let mut system = System::builder("loop")
-        .component("a", &fmu)
-        .component("b", &fmu)
-        .connect("a.Float64_continuous_output", "b.Float64_continuous_input")
-        .connect("b.Float64_continuous_output", "a.Float64_continuous_input")
-        .build()
-        .unwrap();
-    system.connections[1].transformation.factor = 2.0;
-    system.connections[1].transformation.offset = 1.0;
+    let system = feedthrough_loop(2.0, 1.0);
     let (error, _) = simulate(
         &system,
         &mut Iterative::new(IterativeOptions::default()),
@@ -346,15 +352,7 @@ fn a_diverging_iteration_is_detected_at_the_sweep_that_exceeds_the_divergence_fa
 /// communication points are gone past, so the iteration's own test is what is checked).
 #[test]
 fn a_non_finite_coupled_value_is_a_divergence_not_convergence() {
-    let fmu = feedthrough();
-    let mut system = System::builder("loop")
-        .component("a", &fmu)
-        .component("b", &fmu)
-        .connect("a.Float64_continuous_output", "b.Float64_continuous_input")
-        .connect("b.Float64_continuous_output", "a.Float64_continuous_input")
-        .build()
-        .unwrap();
-    system.connections[1].transformation.offset = f64::INFINITY;
+    let system = feedthrough_loop(1.0, f64::INFINITY);
     let (error, _) = simulate(
         &system,
         &mut Iterative::new(IterativeOptions::default()),
