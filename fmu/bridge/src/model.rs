@@ -6,6 +6,7 @@
 mod modal;
 mod outputs;
 mod parameters;
+mod step_memo;
 mod wind;
 
 use std::path::{Path, PathBuf};
@@ -23,6 +24,7 @@ use crate::variables::{MAX_MODAL_DOF, MAX_SPANS};
 use modal::{Modal, TrackValues};
 pub use outputs::{Inputs, Outputs};
 pub use parameters::Parameters;
+use step_memo::{StateTag, StepMemo};
 pub use wind::DeckWind;
 use wind::{deck_wind, gauss_points, GaussPoint, WindMemo};
 
@@ -42,6 +44,8 @@ struct Core {
     gauss: Vec<GaussPoint>,
     /// The last time's wind loads.
     wind_memo: WindMemo,
+    /// The last full-FE step's load-free right-hand side, and the states' tags.
+    step_memo: StepMemo,
     /// Where each span's midspan lies on the track (None if the span has no nodes).
     midspans: Vec<Option<Location>>,
     /// M and K without the band's zeros, for the full-FE step's products (same results, less work).
@@ -69,6 +73,9 @@ pub struct Model {
     track: TrackValues,
     /// Internal steps taken.
     pub steps: u64,
+    /// Which state `state` is (for the step memo); a deserialised state is unknown.
+    #[serde(skip)]
+    tag: StateTag,
 }
 
 fn err(m: impl Into<String>) -> UnitError {
@@ -176,6 +183,7 @@ impl Model {
             track_z: p.track_height,
             gauss,
             wind_memo: WindMemo::default(),
+            step_memo: StepMemo::default(),
             midspans,
         };
         let mut model = Model {
@@ -189,6 +197,7 @@ impl Model {
             cache: Vec::new(),
             track: TrackValues::default(),
             steps: 0,
+            tag: StateTag::default(),
         };
         model.static_start(inputs)?;
         Ok(model)
@@ -289,6 +298,7 @@ impl Model {
                 }
             }
         }
+        self.tag = core.step_memo.fresh_tag();
         self.refresh_track_values(None);
         Ok(())
     }
@@ -319,6 +329,7 @@ impl Model {
         }
         self.state.v.iter_mut().for_each(|x| *x = 0.0);
         self.state.a.iter_mut().for_each(|x| *x = 0.0);
+        self.tag = core.step_memo.fresh_tag();
         self.refresh_track_values(Some(inputs));
         Ok(())
     }
@@ -402,9 +413,30 @@ impl Model {
 
     fn full_step(&mut self, nm: &Newmark, fact: &BandCholesky, t: f64, inputs: &Inputs) {
         let core = Arc::clone(&self.core);
-        let n = core.fe.n_dof();
+        let free = core
+            .step_memo
+            .get(self.tag, nm.h, t, || self.load_free_rhs(nm, t));
+        // F̂ = F_loads,n+1 + (F_wind,n+1 + M(a0u + a2v + a3a) + C(a1u + a4v + a5a)).
+        let mut u_new = vec![0.0; core.fe.n_dof()];
+        self.add_moving_loads(inputs, &mut u_new);
+        for (u, f) in u_new.iter_mut().zip(free.iter()) {
+            *u += f;
+        }
+        fact.solve_in_place(&mut u_new);
         let st = &mut self.state;
-        // F̂ = F_{n+1} + M(a0u + a2v + a3a) + C(a1u + a4v + a5a), C = αM + βK.
+        for (i, &un) in u_new.iter().enumerate() {
+            nm.update(un, &mut st.u[i], &mut st.v[i], &mut st.a[i]);
+        }
+        self.tag = core.step_memo.fresh_tag();
+        self.steps += 1;
+    }
+
+    /// F_wind(t) + M(a0u + a2v + a3a) + C(a1u + a4v + a5a) with C = αM + βK: the part of the
+    /// effective load that the moving loads do not change.
+    fn load_free_rhs(&self, nm: &Newmark, t: f64) -> Vec<f64> {
+        let core = &self.core;
+        let n = core.fe.n_dof();
+        let st = &self.state;
         let mut xm = vec![0.0; n];
         let mut xk = vec![0.0; n];
         for i in 0..n {
@@ -416,14 +448,11 @@ impl Model {
         let mut yk = vec![0.0; n];
         core.m_sparse.mul_vec(&xm, &mut ym);
         core.k_sparse.mul_vec(&xk, &mut yk);
-        let f = self.load_vector(t, inputs);
-        let mut u_new: Vec<f64> = (0..n).map(|i| f[i] + ym[i] + yk[i]).collect();
-        fact.solve_in_place(&mut u_new);
-        let st = &mut self.state;
-        for (i, &un) in u_new.iter().enumerate() {
-            nm.update(un, &mut st.u[i], &mut st.v[i], &mut st.a[i]);
+        let mut f = self.wind_vector(t);
+        for i in 0..n {
+            f[i] += ym[i] + yk[i];
         }
-        self.steps += 1;
+        f
     }
 
     /// Current time, s.

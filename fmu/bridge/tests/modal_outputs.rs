@@ -4,7 +4,7 @@
 //! path under wind and moving loads reproduces the full FE model.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-use bridge::model::{Model, Outputs, Parameters};
+use bridge::model::{Inputs, Model, Outputs, Parameters};
 use bridge::variables::{vr, MAX_LOADS};
 use bridge::Bridge;
 use dynamics::beam::point_weights;
@@ -174,6 +174,35 @@ fn a_repeated_step_equals_a_fresh_one() {
             "n_modes {n_modes}: after a restore with new loads"
         );
     }
+}
+
+/// A state set at the time of the step memo's last entry (a snapshot given another motion) steps
+/// as on a model of its own: the memo answers only the state it was computed from.
+#[test]
+fn another_state_at_the_same_time_does_not_reuse_the_step_memo() {
+    let p = windy(0);
+    let mut inputs = Inputs::default();
+    for k in 0..8 {
+        inputs.x[k] = 20.0 - 2.5 * k as f64;
+        inputs.fz[k] = -130e3;
+        inputs.fy[k] = 4e3;
+    }
+    let start = || Model::new(&p, &Environment::default(), &inputs, 0.0).unwrap();
+    let mut m = start();
+    m.step(1e-3, &inputs, 1e-3).unwrap();
+    let snapshot = m.clone();
+    m.step(2e-3, &inputs, 1e-3).unwrap();
+    let u: Vec<f64> = snapshot.displacement().iter().map(|u| 1.5 * u).collect();
+    let v = snapshot.velocity();
+    let mut other = snapshot;
+    other.set_state(&u, &v).unwrap();
+    other.step(2e-3, &inputs, 1e-3).unwrap();
+    let mut own = start();
+    own.step(1e-3, &inputs, 1e-3).unwrap();
+    own.set_state(&u, &v).unwrap();
+    own.step(2e-3, &inputs, 1e-3).unwrap();
+    assert_eq!(other.displacement(), own.displacement());
+    assert_ne!(other.displacement(), m.displacement());
 }
 
 /// With all modes, the modal path (memoised wind forces, cached track values, midspan rows) under

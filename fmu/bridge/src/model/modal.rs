@@ -252,6 +252,7 @@ impl Model {
             let ke = nm.effective(1.0, c, k);
             nm.step_sdof(1.0, c, ke, fq[i], &mut st.u[i], &mut st.v[i], &mut st.a[i]);
         }
+        self.tag = core.step_memo.fresh_tag();
         self.steps += 1;
     }
 

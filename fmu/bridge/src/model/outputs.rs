@@ -73,6 +73,15 @@ impl Model {
         f
     }
 
+    /// The deck wind's load vector F_wind(t) over all DOFs (zero without wind).
+    pub(super) fn wind_vector(&self, t: f64) -> Vec<f64> {
+        let mut f = vec![0.0; self.core.fe.n_dof()];
+        if let Some(w) = self.wind_at(t) {
+            add_wind(&self.core.gauss, &w.loads, &mut f);
+        }
+        f
+    }
+
     /// Generalised forces at `t`: φ_iᵀ·F of the moving loads plus the wind's (memoised by t).
     pub(super) fn modal_forces(&self, md: &Modal, t: f64, inputs: &Inputs) -> Vec<f64> {
         let mut f = vec![0.0; self.core.fe.n_dof()];
@@ -87,7 +96,7 @@ impl Model {
     }
 
     /// Add the wheelset loads, moved from the track to the centroid, to `f`.
-    fn add_moving_loads(&self, inputs: &Inputs, f: &mut [f64]) {
+    pub(super) fn add_moving_loads(&self, inputs: &Inputs, f: &mut [f64]) {
         let core = &self.core;
         let track = &core.fe.track;
         for k in 0..MAX_LOADS {
