@@ -125,39 +125,32 @@ impl Unit for Bridge {
         if let Some(v) = self.params.real(vr) {
             return Ok(v);
         }
-        let i = &self.inputs;
-        for (base, arr) in [
-            (vr::LOAD_X, &i.x),
-            (vr::LOAD_FY, &i.fy),
-            (vr::LOAD_FZ, &i.fz),
-            (vr::LOAD_MX, &i.mx),
-        ] {
-            if let Some(k) = indexed(vr, base, MAX_LOADS) {
-                return Ok(arr[k]);
+        // Arrays: value reference = base + k (k = 1 … count), the bases 100 apart (variables.rs).
+        let (base, k) = (vr - vr % 100, (vr % 100) as usize);
+        let loads = k >= 1 && k <= MAX_LOADS;
+        let (i, o) = (&self.inputs, &self.outputs);
+        let at3 = |a: &Vec<[f64; 3]>, c: u32| a.get(k - 1).map_or(0.0, |x| x[c as usize]);
+        let value = match base {
+            vr::LOAD_X if loads => i.x[k - 1],
+            vr::LOAD_FY if loads => i.fy[k - 1],
+            vr::LOAD_FZ if loads => i.fz[k - 1],
+            vr::LOAD_MX if loads => i.mx[k - 1],
+            b if loads && (vr::LOAD_DY..vr::LOAD_DY + 300).contains(&b) => at3(&o.d, (b - vr::LOAD_DY) / 100),
+            b if loads && (vr::LOAD_DY + 300..vr::LOAD_DY + 600).contains(&b) => {
+                at3(&o.v, (b - vr::LOAD_DY - 300) / 100)
             }
-        }
-        let o = &self.outputs;
-        for c in 0..8u32 {
-            if let Some(k) = indexed(vr, vr::LOAD_DY + 100 * c, MAX_LOADS) {
-                let v = match c {
-                    0..=2 => o.d.get(k).map(|d| d[c as usize]),
-                    3..=5 => o.v.get(k).map(|d| d[c as usize - 3]),
-                    _ => o.slope.get(k).map(|d| d[c as usize - 6]),
-                };
-                return Ok(v.unwrap_or(0.0));
-            }
-        }
-        for c in 0..3u32 {
-            if let Some(k) = indexed(vr, vr::LOAD_AY + 100 * c, MAX_LOADS) {
-                return Ok(o.a.get(k).map_or(0.0, |a| a[c as usize]));
-            }
-        }
-        for c in 0..4u32 {
-            if let Some(s) = indexed(vr, vr::MID + 100 * c, MAX_SPANS) {
-                return Ok(o.mid.get(s).map_or(0.0, |m| m[c as usize]));
-            }
-        }
-        Err(no_variable("Real", vr))
+            b if loads && (vr::LOAD_DY + 600..vr::LOAD_DY + 800).contains(&b) => o
+                .slope
+                .get(k - 1)
+                .map_or(0.0, |x| x[((b - vr::LOAD_DY - 600) / 100) as usize]),
+            b if loads && (vr::LOAD_AY..vr::LOAD_AY + 300).contains(&b) => at3(&o.a, (b - vr::LOAD_AY) / 100),
+            b if k >= 1 && k <= MAX_SPANS && (vr::MID..vr::MID + 400).contains(&b) => o
+                .mid
+                .get(k - 1)
+                .map_or(0.0, |m| m[((b - vr::MID) / 100) as usize]),
+            _ => return Err(no_variable("Real", vr)),
+        };
+        Ok(value)
     }
 
     fn set_real(&mut self, vr: ValueReference, value: f64) -> UnitResult<()> {
