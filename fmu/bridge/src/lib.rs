@@ -127,7 +127,7 @@ impl Unit for Bridge {
         }
         // Arrays: value reference = base + k (k = 1 … count), the bases 100 apart (variables.rs).
         let (base, k) = (vr - vr % 100, (vr % 100) as usize);
-        let loads = k >= 1 && k <= MAX_LOADS;
+        let loads = (1..=MAX_LOADS).contains(&k);
         let (i, o) = (&self.inputs, &self.outputs);
         let at3 = |a: &Vec<[f64; 3]>, c: u32| a.get(k - 1).map_or(0.0, |x| x[c as usize]);
         let value = match base {
@@ -144,7 +144,7 @@ impl Unit for Bridge {
                 .get(k - 1)
                 .map_or(0.0, |x| x[((b - vr::LOAD_DY - 600) / 100) as usize]),
             b if loads && (vr::LOAD_AY..vr::LOAD_AY + 300).contains(&b) => at3(&o.a, (b - vr::LOAD_AY) / 100),
-            b if k >= 1 && k <= MAX_SPANS && (vr::MID..vr::MID + 400).contains(&b) => o
+            b if (1..=MAX_SPANS).contains(&k) && (vr::MID..vr::MID + 400).contains(&b) => o
                 .mid
                 .get(k - 1)
                 .map_or(0.0, |m| m[((b - vr::MID) / 100) as usize]),
