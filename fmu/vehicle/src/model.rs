@@ -18,7 +18,9 @@ use crate::car::{CarMatrices, Mff, Vf, Vw, NF};
 use crate::data::{VehicleData, BUNDLED, BUNDLED_NAME};
 use crate::hertz::{HertzCar, M27, V27};
 use crate::variables::{MAX_CARS, MAX_GANGWAYS, MAX_WHEELSETS};
+use at_time::AtTime;
 
+mod at_time;
 mod contact;
 mod outputs;
 mod parameters;
@@ -75,6 +77,9 @@ pub struct Core {
     pub speed: f64,
     /// Track accelerations from the inputs (`track_acceleration = input`), else differenced.
     pub track_acc_input: bool,
+    /// Irregularity and aerodynamic loads of the last times evaluated.
+    #[serde(skip)]
+    at_time: at_time::TimeMemo,
 }
 
 /// Newmark state of one car's free DOFs.
@@ -328,6 +333,7 @@ impl Model {
             wind_speed: p.wind_speed,
             speed: p.speed,
             track_acc_input: p.track_acceleration == "input",
+            at_time: at_time::TimeMemo::default(),
         };
         let mut m = Self {
             core: Arc::new(core),
@@ -443,17 +449,20 @@ impl Model {
         Ok(())
     }
 
-    /// Prescribed wheelset motion of car `i` at time t (= self.time + tau): q_w, q̇_w, q̈_w.
-    fn wheelsets(&self, i: usize, inputs: &Inputs, tau: f64, track_acc: &[[f64; 3]]) -> (Vw, Vw, Vw) {
-        let core = &self.core;
-        let car = &core.cars[i];
-        let km = &core.kinds[car.kind];
-        let v = core.speed;
-        let t = self.time + tau;
+    /// Prescribed wheelset motion of car `i` at time t (= self.time + tau, `at` = [`Model::at_time`]
+    /// of t): q_w, q̇_w, q̈_w.
+    fn wheelsets(
+        &self,
+        i: usize,
+        inputs: &Inputs,
+        tau: f64,
+        track_acc: &[[f64; 3]],
+        at: &AtTime,
+    ) -> (Vw, Vw, Vw) {
+        let v = self.core.speed;
         let (mut q, mut qd, mut qdd) = (Vw::zeros(), Vw::zeros(), Vw::zeros());
         for j in 0..4 {
             let k = 4 * i + j;
-            let x = car.centre0 + km.wheelset_x[j] + v * t;
             let tr = &inputs.track[k];
             let rate = [tr[3] + v * tr[6], tr[4] + v * tr[7], tr[5]];
             let acc = track_acc.get(k).copied().unwrap_or([0.0; 3]);
@@ -463,8 +472,7 @@ impl Model {
                 qd[3 * j + c] = rate[c];
                 qdd[3 * j + c] = acc[c];
             }
-            if let Some(p) = &core.profile {
-                let s = p.sample(x);
+            if let Some(s) = at.irregularity.get(k) {
                 // Wheelset y ← alignment y_a, z ← vertical profile z_v, φ ← cross-level angle θ_c.
                 for (c, comp) in [(0, 1), (1, 0), (2, 2)] {
                     q[3 * j + c] += s.r[comp];
@@ -476,21 +484,14 @@ impl Model {
         (q, qd, qdd)
     }
 
-    /// External forces on the free DOFs of car `i` at time t = self.time + tau (gravity, wind, gangways).
-    fn external(&self, i: usize, inputs: &Inputs, tau: f64) -> Vf {
+    /// External forces on the free DOFs of car `i` at time t (gravity, wind from `at` =
+    /// [`Model::at_time`] of t, gangways).
+    fn external(&self, i: usize, inputs: &Inputs, at: &AtTime) -> Vf {
         let core = &self.core;
         let car = &core.cars[i];
         let km = &core.kinds[car.kind];
         let mut f = km.f_gravity;
-        let w = &car.wind;
-        let mut aero = w.steady;
-        if let Some(field) = &core.field {
-            let x = car.centre0 + core.speed * (self.time + tau);
-            let (u, wv) = field.sample(x, self.time + tau);
-            for c in 0..3 {
-                aero[c] += w.u_coef[c] * u + w.w_coef[c] * wv;
-            }
-        }
+        let aero = at.aero.get(i).copied().unwrap_or(car.wind.steady);
         f[0] += aero[0];
         f[1] += aero[1];
         f[2] += aero[2];
@@ -542,9 +543,10 @@ impl Model {
     /// and steady wind (no start-up jolt from the irregularity or the steady wind).
     fn init_static(&mut self, inputs: &Inputs) -> UnitResult<()> {
         let acc = vec![[0.0; 3]; MAX_WHEELSETS];
+        let at = self.at_time(self.time);
         for i in 0..self.core.cars.len() {
-            let (q, _, _) = self.wheelsets(i, inputs, 0.0, &acc);
-            let f = self.external(i, inputs, 0.0);
+            let (q, _, _) = self.wheelsets(i, inputs, 0.0, &acc, &at);
+            let f = self.external(i, inputs, &at);
             let km = &self.core.kinds[self.core.cars[i].kind];
             let u = km
                 .static_solve(&(f - km.k_fw * q))
@@ -557,9 +559,10 @@ impl Model {
     /// Consistent initial accelerations M a = F − C v − K u (at rest on the track as set).
     fn init_accelerations(&mut self, inputs: &Inputs) {
         let acc = vec![[0.0; 3]; MAX_WHEELSETS];
+        let at = self.at_time(self.time);
         for i in 0..self.core.cars.len() {
-            let (q, qd, _) = self.wheelsets(i, inputs, 0.0, &acc);
-            let f = self.external(i, inputs, 0.0);
+            let (q, qd, _) = self.wheelsets(i, inputs, 0.0, &acc, &at);
+            let f = self.external(i, inputs, &at);
             let km = &self.core.kinds[self.core.cars[i].kind];
             let s = &self.state[i];
             let r = f - km.k_fw * q - km.c_fw * qd - km.k_ff * s.u - km.c_ff * s.v;
@@ -590,11 +593,12 @@ impl Model {
         let mut kin = Vec::with_capacity(self.core.cars.len());
         for s in 1..=n {
             let tau = s as f64 * h;
+            let at = self.at_time(self.time + tau);
             kin.clear();
             for i in 0..self.core.cars.len() {
-                kin.push(self.wheelsets(i, inputs, tau, &track_acc));
+                kin.push(self.wheelsets(i, inputs, tau, &track_acc, &at));
                 let (q, qd, _) = kin[i];
-                let f_ext = self.external(i, inputs, tau);
+                let f_ext = self.external(i, inputs, &at);
                 let core = &self.core;
                 let km = &core.kinds[core.cars[i].kind];
                 let kinv = &inv[core.cars[i].kind];
@@ -612,7 +616,7 @@ impl Model {
                 st.u = u_new;
             }
             self.steps += 1;
-            self.evaluate_with(inputs, tau, &kin, s == n);
+            self.evaluate_with(inputs, tau, &kin, &at, s == n);
         }
         self.time = t_end;
         self.prev_track_v = rates;

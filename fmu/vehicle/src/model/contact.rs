@@ -4,18 +4,16 @@
 use super::*;
 
 impl Model {
-    /// Rail geometry under each wheel of car `i` at self.time + tau: [wheelset][left, right] =
-    /// (z_r, y_r, ∂y_r/∂t) — bridge track motion (extrapolated with its rate) plus irregularity.
-    pub(super) fn rails(&self, i: usize, inputs: &Inputs, tau: f64) -> [[[f64; 3]; 2]; 4] {
+    /// Rail geometry under each wheel of car `i` at self.time + tau (`at` = [`Model::at_time`] of
+    /// that time): [wheelset][left, right] = (z_r, y_r, ∂y_r/∂t) — bridge track motion (extrapolated
+    /// with its rate) plus irregularity.
+    pub(super) fn rails(&self, i: usize, inputs: &Inputs, tau: f64, at: &AtTime) -> [[[f64; 3]; 2]; 4] {
         let core = &self.core;
-        let car = &core.cars[i];
-        let km = &core.kinds[car.kind];
         let v = core.speed;
         let b = core.data.general.contact_half_distance;
         let mut out = [[[0.0; 3]; 2]; 4];
         for (j, wheel) in out.iter_mut().enumerate() {
             let k = 4 * i + j;
-            let x = car.centre0 + km.wheelset_x[j] + v * (self.time + tau);
             let tr = &inputs.track[k];
             let rate = [tr[3] + v * tr[6], tr[4] + v * tr[7], tr[5]];
             let (dy, dz, rx) = (
@@ -23,7 +21,7 @@ impl Model {
                 tr[1] + rate[1] * tau,
                 tr[2] + rate[2] * tau,
             );
-            let s = core.profile.as_ref().map(|p| p.sample(x));
+            let s = at.irregularity.get(k);
             for (side, r) in wheel.iter_mut().enumerate() {
                 let sg = crate::hertz::SIDES[side];
                 r[0] = dz + sg * b * rx;
@@ -43,9 +41,9 @@ impl Model {
 
     /// Rate along the moving wheelset j of car i of the mean rail geometry (y, z, φ): track rates
     /// plus V times the irregularity slopes.
-    pub(super) fn rail_rates(&self, i: usize, inputs: &Inputs, j: usize) -> [f64; 3] {
+    pub(super) fn rail_rates(&self, i: usize, inputs: &Inputs, j: usize, at: &AtTime) -> [f64; 3] {
         let acc = vec![[0.0; 3]; MAX_WHEELSETS];
-        let (_, qd, _) = self.wheelsets(i, inputs, 0.0, &acc);
+        let (_, qd, _) = self.wheelsets(i, inputs, 0.0, &acc, at);
         [qd[3 * j], qd[3 * j + 1], qd[3 * j + 2]]
     }
 
@@ -56,13 +54,14 @@ impl Model {
             return Ok(());
         };
         let mut full = Vec::with_capacity(self.core.cars.len());
+        let at = self.at_time(self.time);
         for i in 0..self.core.cars.len() {
             let h = &hc[self.core.cars[i].kind];
             let chol = h.k.cholesky().ok_or_else(|| {
                 fail("vehicle: the contact stiffness matrix is not positive definite".into())
             })?;
-            let rails = self.rails(i, inputs, 0.0);
-            let base = self.full_external(i, inputs, 0.0, h);
+            let rails = self.rails(i, inputs, 0.0, &at);
+            let base = self.full_external(i, inputs, h, &at);
             // Start from the linearised contact (the wheels follow the rails), then iterate the remainder.
             let mut u = chol.solve(&(base + h.contact_forces_with(&V27::zeros(), &rails, false)));
             for _ in 0..50 {
@@ -78,7 +77,7 @@ impl Model {
             let mut v = V27::zeros();
             for j in 0..4 {
                 let (y, z, phi) = crate::hertz::ws(j);
-                let rate = self.rail_rates(i, inputs, j);
+                let rate = self.rail_rates(i, inputs, j, &at);
                 v[y] = rate[0];
                 v[z] = rate[1];
                 v[phi] = rate[2];
@@ -96,9 +95,10 @@ impl Model {
         Ok(())
     }
 
-    /// External forces on all 27 DOFs (hertz): body/bogie loads and gravity, wheelset gravity + P_s.
-    pub(super) fn full_external(&self, i: usize, inputs: &Inputs, tau: f64, h: &HertzCar) -> V27 {
-        let fe = self.external(i, inputs, tau);
+    /// External forces on all 27 DOFs (hertz) at the time of `at`: body/bogie loads and gravity,
+    /// wheelset gravity + P_s.
+    pub(super) fn full_external(&self, i: usize, inputs: &Inputs, h: &HertzCar, at: &AtTime) -> V27 {
+        let fe = self.external(i, inputs, at);
         V27::from_fn(|d, _| if d < NF { fe[d] } else { h.f_const[d] })
     }
 
@@ -147,11 +147,12 @@ impl Model {
         let zero = vec![[0.0; 3]; MAX_WHEELSETS];
         for s in 1..=n {
             let tau = s as f64 * h;
+            let at = self.at_time(self.time + tau);
             for i in 0..self.core.cars.len() {
                 let kind = self.core.cars[i].kind;
                 let hcar = &hc[kind];
-                let rails = self.rails(i, inputs, tau);
-                let base = self.full_external(i, inputs, tau, hcar);
+                let rails = self.rails(i, inputs, tau, &at);
+                let base = self.full_external(i, inputs, hcar, &at);
                 let [u, v, a] = self.full[i];
                 let mterm = u * nm.a0 + v * nm.a2 + a * nm.a3;
                 let cterm = u * nm.a1 + v * nm.a4 + a * nm.a5;

@@ -44,14 +44,23 @@ pub struct Outputs {
 impl Model {
     /// Wheel forces, safety maxima and (if `publish`) all outputs at time self.time + tau.
     pub(super) fn evaluate(&mut self, inputs: &Inputs, tau: f64, acc: &[[f64; 3]], publish: bool) {
+        let at = self.at_time(self.time + tau);
         let kin: Vec<_> = (0..self.core.cars.len())
-            .map(|i| self.wheelsets(i, inputs, tau, acc))
+            .map(|i| self.wheelsets(i, inputs, tau, acc, &at))
             .collect();
-        self.evaluate_with(inputs, tau, &kin, publish);
+        self.evaluate_with(inputs, tau, &kin, &at, publish);
     }
 
-    /// As [`Model::evaluate`], with the wheelsets' (q, q̇, q̈) per car at that time already known.
-    pub(super) fn evaluate_with(&mut self, inputs: &Inputs, tau: f64, kin: &[(Vw, Vw, Vw)], publish: bool) {
+    /// As [`Model::evaluate`], with the wheelsets' (q, q̇, q̈) per car and [`Model::at_time`] at that
+    /// time already known.
+    pub(super) fn evaluate_with(
+        &mut self,
+        inputs: &Inputs,
+        tau: f64,
+        kin: &[(Vw, Vw, Vw)],
+        at: &AtTime,
+        publish: bool,
+    ) {
         let n_cars = self.core.cars.len();
         if self.outputs.wheel.is_empty() {
             self.outputs.wheel = (0..MAX_WHEELSETS)
@@ -80,7 +89,7 @@ impl Model {
                 .and_then(|h| h.get(car.kind))
                 .zip(self.full.get(i));
             let rails = if hertz.is_some() {
-                Some(self.rails(i, inputs, tau))
+                Some(self.rails(i, inputs, tau, at))
             } else {
                 None
             };
