@@ -53,6 +53,38 @@ struct Model {
     guid: String,
     index: VrIndex,
     categories: Vec<String>,
+    /// Per variable (in `info.variables` order), what a Real value set is checked against.
+    limits: Vec<Limits>,
+}
+
+/// A variable's settable phases and range, compact for the per-value checks of `fmi2SetReal`.
+struct Limits {
+    /// Bit `Phase::bit()` set where [`check_settable`] allows setting.
+    settable: u8,
+    /// Declared minimum (−∞ if none).
+    min: f64,
+    /// Declared maximum (+∞ if none).
+    max: f64,
+}
+
+impl Limits {
+    fn of(v: &Variable) -> Self {
+        let settable = ANY_PHASE
+            .iter()
+            .filter(|&&p| check_settable(v, p).is_ok())
+            .fold(0, |bits, p| bits | p.bit());
+        Self {
+            settable,
+            min: v.min.unwrap_or(f64::NEG_INFINITY),
+            max: v.max.unwrap_or(f64::INFINITY),
+        }
+    }
+
+    /// Whether `x` may be set in `phase` (finite, within the range): the checks of
+    /// [`check_settable`] and [`check_value`], without their messages.
+    fn admits(&self, phase: Phase, x: f64) -> bool {
+        self.settable & phase.bit() != 0 && x.is_finite() && x >= self.min && x <= self.max
+    }
 }
 
 impl Model {
@@ -61,12 +93,22 @@ impl Model {
         let guid = description::guid(&info);
         let index = VrIndex::new(&info.variables);
         let categories = description::log_categories(&info);
+        let limits = info.variables.iter().map(Limits::of).collect();
         Ok(Self {
             info,
             guid,
             index,
             categories,
+            limits,
         })
+    }
+
+    /// The position of a variable in `info.variables`.
+    fn position(&self, t: VarType, vr: u32) -> Result<usize, String> {
+        self.index
+            .get(t, vr)
+            .filter(|&i| i < self.info.variables.len())
+            .ok_or_else(|| format!("unknown {} value reference {vr}", type_name(t)))
     }
 
     fn lookup(&self, t: VarType, vr: u32) -> Result<&Variable, String> {
@@ -85,6 +127,13 @@ enum Phase {
     StepComplete,
     Terminated,
     Error,
+}
+
+impl Phase {
+    /// This phase's bit in [`Limits::settable`].
+    fn bit(self) -> u8 {
+        1 << self as u8
+    }
 }
 
 const ANY_PHASE: &[Phase] = &[

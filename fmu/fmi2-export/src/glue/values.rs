@@ -65,15 +65,17 @@ pub unsafe fn fmi2_get_real<U: Unit>(
         let out = slice_mut(value, nvr, "value")?;
         let checked = matches!(inst.glue.phase, Phase::StepComplete | Phase::Terminated);
         for (&r, slot) in vrs.iter().zip(out.iter_mut()) {
-            let v = inst.model.lookup(VarType::Real, r)?;
+            let i = inst.model.position(VarType::Real, r)?;
+            let name = |inst: &Instance<U>| inst.model.info.variables[i].name.clone();
             let x = inst
                 .unit
                 .get_real(r)
-                .map_err(|e| format!("getting '{}' failed: {e}", v.name))?;
+                .map_err(|e| format!("getting '{}' failed: {e}", name(inst)))?;
             if checked && !x.is_finite() {
                 return Err(format!(
                     "'{}' is {x} at t = {:?}: the unit's state is not finite",
-                    v.name, inst.glue.time
+                    name(inst),
+                    inst.glue.time
                 ));
             }
             *slot = x;
@@ -143,8 +145,27 @@ pub unsafe fn fmi2_set_real<U: Unit>(
     nvr: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    set_values::<U, _>(c, "fmi2SetReal", VarType::Real, vr, nvr, value, |x| {
-        Ok(Value::Real(x))
+    guarded::<U>(c, "fmi2SetReal", |inst| {
+        inst.require(SET_PHASES)?;
+        let vrs = slice(vr, nvr, "vr")?;
+        let values = slice(value, nvr, "value")?;
+        let phase = inst.glue.phase;
+        // Every value is checked before any is set; the messages come from the full checks.
+        for (&r, &x) in vrs.iter().zip(values) {
+            let i = inst.model.position(VarType::Real, r)?;
+            if !inst.model.limits[i].admits(phase, x) {
+                let v = &inst.model.info.variables[i];
+                check_settable(v, phase)?;
+                check_value(v, &Value::Real(x))?;
+            }
+        }
+        for (&r, &x) in vrs.iter().zip(values) {
+            if let Err(e) = inst.unit.set_real(r, x) {
+                let v = inst.model.lookup(VarType::Real, r)?;
+                return Err(format!("setting '{}' failed: {e}", v.name));
+            }
+        }
+        Ok(fmi2OK)
     })
 }
 
