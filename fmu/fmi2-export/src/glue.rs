@@ -34,10 +34,12 @@ use crate::vr_index::VrIndex;
 
 pub use crate::types::*;
 
+mod limits;
 mod logger;
 mod state;
 mod values;
 
+use limits::Limits;
 use logger::Logger;
 pub use state::*;
 pub use values::*;
@@ -55,36 +57,6 @@ struct Model {
     categories: Vec<String>,
     /// Per variable (in `info.variables` order), what a Real value set is checked against.
     limits: Vec<Limits>,
-}
-
-/// A variable's settable phases and range, compact for the per-value checks of `fmi2SetReal`.
-struct Limits {
-    /// Bit `Phase::bit()` set where [`check_settable`] allows setting.
-    settable: u8,
-    /// Declared minimum (−∞ if none).
-    min: f64,
-    /// Declared maximum (+∞ if none).
-    max: f64,
-}
-
-impl Limits {
-    fn of(v: &Variable) -> Self {
-        let settable = ANY_PHASE
-            .iter()
-            .filter(|&&p| check_settable(v, p).is_ok())
-            .fold(0, |bits, p| bits | p.bit());
-        Self {
-            settable,
-            min: v.min.unwrap_or(f64::NEG_INFINITY),
-            max: v.max.unwrap_or(f64::INFINITY),
-        }
-    }
-
-    /// Whether `x` may be set in `phase` (finite, within the range): the checks of
-    /// [`check_settable`] and [`check_value`], without their messages.
-    fn admits(&self, phase: Phase, x: f64) -> bool {
-        self.settable & phase.bit() != 0 && x.is_finite() && x >= self.min && x <= self.max
-    }
 }
 
 impl Model {
