@@ -9,6 +9,7 @@ pub mod modal;
 pub mod model;
 pub mod pressure;
 pub mod probe_frame;
+pub mod rk45;
 pub mod starccm;
 pub mod uff;
 pub mod variables;
@@ -139,7 +140,7 @@ impl Unit for Windshield {
         };
         Ok(match vr {
             vr::FY => m.forces(&self.inputs, &self.params).0,
-            vr::FZ => m.forces(&self.inputs, &self.params).1,
+            vr::FZ => Model::force_z(&self.inputs, &self.params),
             _ if (vr::MP_W + 1..=vr::MP_W + MEASURING_POINTS as u32).contains(&vr) => mp(vr - vr::MP_W).0,
             _ if (vr::MP_V + 1..=vr::MP_V + MEASURING_POINTS as u32).contains(&vr) => mp(vr - vr::MP_V).1,
             _ => {

@@ -421,19 +421,31 @@ impl SyntheticLoad {
 
     /// Add `scale` × the history at t into `out` (t must be covered by [`SyntheticLoad::ensure`]).
     pub fn add_to(&self, t: f64, scale: f64, out: &mut [f64]) {
+        if let Some((va, vb, u)) = self.bracket(t) {
+            for ((o, a), b) in out.iter_mut().zip(va).zip(vb) {
+                *o += scale * (a + u * (b - a));
+            }
+        }
+    }
+
+    /// The samples bracketing t (all channels) and the fraction u ∈ [0, 1] of the way from the first
+    /// to the second; None before two samples exist. The history at t is `a + u·(b − a)`.
+    #[inline]
+    pub fn bracket(&self, t: f64) -> Option<(&[f64], &[f64], f64)> {
         let nc = self.channels;
         let available = self.samples();
         if available < 2 {
-            return;
+            return None;
         }
         let x = (t - self.t0) / self.dt;
-        let j = (x.floor().max(0.0) as u64).clamp(self.first, self.first + available - 2);
+        // `x as u64` is ⌊x⌋ for x ≥ 0 and 0 for x < 0 or NaN (saturating): ⌊x⌋.max(0) without the
+        // libm call.
+        let j = (x as u64).clamp(self.first, self.first + available - 2);
         let u = (x - j as f64).clamp(0.0, 1.0);
         let a = self.offset + (j - self.first) as usize * nc;
-        let (va, vb) = (&self.buffer[a..a + nc], &self.buffer[a + nc..a + 2 * nc]);
-        for ((o, a), b) in out.iter_mut().zip(va).zip(vb) {
-            *o += scale * (a + u * (b - a));
-        }
+        let ab = self.buffer.get(a..a + 2 * nc)?;
+        let (va, vb) = ab.split_at(nc);
+        Some((va, vb, u))
     }
 
     /// Call `f(time, row)` for every sample strictly between t_a and t_b (covered by `ensure`).

@@ -8,7 +8,7 @@
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use dynamics::dopri::{Dopri5, Ode, Tolerances};
+use dynamics::dopri::{Ode, Tolerances};
 use dynamics::sdof::{ExactBank, Oscillator};
 use fmi2_export::{Environment, Log, UnitError, UnitResult};
 use serde::{Deserialize, Serialize};
@@ -17,6 +17,7 @@ use crate::load::{Projection, SampledLoad, SyntheticLoad, SyntheticSpec, SYNTHET
 use crate::mapping::Surface;
 use crate::modal::ModalData;
 use crate::pressure::Side;
+use crate::rk45::Rk45;
 use crate::variables::{DEFAULT_MP_POINTS, MAX_MODES, MAX_POINTS, MEASURING_POINTS};
 
 /// The parameters, as set through the variable table.
@@ -94,8 +95,9 @@ pub struct Inputs {
 /// Which integrator advances the modal equations.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 enum Integrator {
-    /// Dormand–Prince on the whole state; `held` are the forcing constants it was run with.
-    Rk45 { dopri: Box<Dopri5>, held: Vec<f64> },
+    /// Dormand–Prince on the whole state (`dynamics::dopri::Dopri5`'s algorithm, to the bit);
+    /// `held` are the forcing constants it was run with.
+    Rk45 { dopri: Box<Rk45>, held: Vec<f64> },
     /// Exact discrete solution; a few cached transition matrices per step length.
     Exact { cache: Vec<ExactBank> },
 }
@@ -143,24 +145,85 @@ impl Forcing<'_> {
             f.add_to(t, out);
         }
     }
+
+    /// The modal load channels at t (the reaction channels are left as held): the values of
+    /// [`Forcing::loads`] in those channels, computed by the same operations.
+    #[inline]
+    fn modal_loads(&self, t: f64, out: &mut [f64]) {
+        match (self.synthetic, self.file) {
+            (Some(s), None) => {
+                out.copy_from_slice(self.held);
+                let Some((va, vb, u)) = s.bracket(t) else {
+                    return;
+                };
+                let nc = self.osc.len() + 1;
+                for ((o, a), b) in out
+                    .chunks_exact_mut(nc)
+                    .zip(va.chunks_exact(nc))
+                    .zip(vb.chunks_exact(nc))
+                {
+                    let n = nc - 1;
+                    for ((o, a), b) in o[..n].iter_mut().zip(&a[..n]).zip(&b[..n]) {
+                        *o += self.q_dyn * (a + u * (b - a));
+                    }
+                }
+            }
+            _ => self.loads(t, out),
+        }
+    }
 }
 
-impl Ode for Forcing<'_> {
+/// The right-hand side with the modal coefficients 2ζω and ω² formed once per step (the products
+/// rhs formed per call, in the same order: (2·ζ)·ω and ω·ω).
+struct ModalRhs<'a> {
+    forcing: Forcing<'a>,
+    /// (2ζ_iω_i, ω_i²) per mode.
+    coef: [(f64, f64); MAX_MODES],
+}
+
+impl<'a> ModalRhs<'a> {
+    fn new(forcing: Forcing<'a>) -> Self {
+        let mut coef = [(0.0, 0.0); MAX_MODES];
+        for (c, o) in coef.iter_mut().zip(forcing.osc) {
+            *c = (2.0 * o.zeta * o.omega, o.omega * o.omega);
+        }
+        Self { forcing, coef }
+    }
+}
+
+impl Ode for ModalRhs<'_> {
     fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) {
-        let n = self.osc.len();
+        let n = self.forcing.osc.len();
         let mut a = [0.0; 2 * (MAX_MODES + 1)];
         let a = &mut a[..2 * (n + 1)];
-        self.loads(t, a);
-        for side in 0..2 {
-            let x = &y[2 * n * side..2 * n * (side + 1)];
-            let d = &mut dy[2 * n * side..2 * n * (side + 1)];
-            for (i, o) in self.osc.iter().enumerate() {
-                d[i] = x[n + i];
-                // Eq. 19: ÿ = f/M − 2ζω ẏ − ω² y.
-                d[n + i] =
-                    a[side * (n + 1) + i] - 2.0 * o.zeta * o.omega * x[n + i] - o.omega * o.omega * x[i];
+        self.forcing.modal_loads(t, a);
+        let coef = &self.coef[..n];
+        for ((x, d), a) in y
+            .chunks_exact(2 * n)
+            .zip(dy.chunks_exact_mut(2 * n))
+            .zip(a.chunks_exact(n + 1))
+        {
+            let (xy, xv) = x.split_at(n);
+            let (dd, dv) = d.split_at_mut(n);
+            dd.copy_from_slice(xv);
+            // Eq. 19: ÿ = f/M − 2ζω ẏ − ω² y.
+            for ((((dv, &(c1, c2)), a), v), y) in dv.iter_mut().zip(coef).zip(&a[..n]).zip(xv).zip(xy) {
+                *dv = a - c1 * v - c2 * y;
             }
         }
+    }
+}
+
+/// The forcing constants of [`Model::held`] (2·(n_modes + 1) of them), without an allocation.
+struct Held {
+    values: [f64; 2 * (MAX_MODES + 1)],
+    len: usize,
+}
+
+impl std::ops::Deref for Held {
+    type Target = [f64];
+    fn deref(&self) -> &[f64] {
+        &self.values[..self.len]
     }
 }
 
@@ -461,7 +524,7 @@ impl Model {
         };
         let integrator = match p.integrator.as_str() {
             "rk45" => Integrator::Rk45 {
-                dopri: Box::new(Dopri5::new(
+                dopri: Box::new(Rk45::new(
                     env.start_time,
                     vec![0.0; 4 * n],
                     Tolerances {
@@ -519,20 +582,28 @@ impl Model {
     }
 
     /// The forcing constants held over a step: input pressures and base motion, per channel.
-    fn held(&self, u: &Inputs) -> Vec<f64> {
+    fn held(&self, u: &Inputs) -> Held {
         let nc = self.n_modes() + 1;
-        let mut held = vec![0.0; 2 * nc];
-        for (si, side) in Side::BOTH.iter().enumerate() {
-            // F_k = −S_k·p_k (outer-minus-inner pressure pushes inwards).
-            let f: Vec<f64> = self
-                .data
-                .points
-                .iter()
-                .zip(&u.p[si])
-                .map(|(pt, pk)| -pt.area * pk)
-                .collect();
-            let out = &mut held[si * nc..(si + 1) * nc];
-            self.proj.apply(&f, out);
+        let mut held = Held {
+            values: [0.0; 2 * (MAX_MODES + 1)],
+            len: 2 * nc,
+        };
+        let npts = self.data.points.len();
+        for ((si, side), out) in Side::BOTH
+            .iter()
+            .enumerate()
+            .zip(held.values.chunks_exact_mut(nc))
+        {
+            // F_k = −S_k·p_k (outer-minus-inner pressure pushes inwards). With no pressure on this
+            // side the projection only adds zeros to the channels' 0.0: skipped, same values.
+            let p = &u.p[si][..npts];
+            if p.iter().any(|&pk| pk != 0.0) {
+                let mut f = [0.0; MAX_POINTS];
+                for ((fk, pt), pk) in f.iter_mut().zip(&self.data.points).zip(p) {
+                    *fk = -pt.area * pk;
+                }
+                self.proj.apply(&f[..npts], out);
+            }
             // Base motion normal to this part: u_b = n_y·dy.
             let (ub, vb) = (side.normal_y() * u.dy, side.normal_y() * u.vy);
             for (i, o) in self.osc.iter().enumerate() {
@@ -588,10 +659,12 @@ impl Model {
         };
         match &mut self.integrator {
             Integrator::Rk45 { dopri, held: used } => {
-                let continues = *used == held && dopri.covers(self.t) && dopri.stats().accepted > 0;
+                let forcing = ModalRhs::new(forcing);
+                let continues = used[..] == held[..] && dopri.covers(self.t) && dopri.stats().accepted > 0;
                 if !continues {
                     dopri.restart(self.t, &self.x);
-                    used.clone_from(&held);
+                    used.clear();
+                    used.extend_from_slice(&held);
                 }
                 if dopri.t() < t_end {
                     dopri
@@ -621,13 +694,13 @@ impl Model {
                 // Walk the samples of the one time-varying source directly; merge breakpoints when both.
                 match (forcing.synthetic, forcing.file) {
                     (Some(syn), None) => syn.for_each_sample(tau, t_end, |ts, row| {
-                        for ((o, h), r) in f1.iter_mut().zip(&held).zip(row) {
+                        for ((o, h), r) in f1.iter_mut().zip(held.iter()).zip(row) {
                             *o = h + q_dyn * r;
                         }
                         advance(&mut tau, ts, &mut f0, &mut f1);
                     }),
                     (None, Some(file)) => file.for_each_sample(tau, t_end, |ts, row| {
-                        for ((o, h), r) in f1.iter_mut().zip(&held).zip(row) {
+                        for ((o, h), r) in f1.iter_mut().zip(held.iter()).zip(row) {
                             *o = h + r;
                         }
                         advance(&mut tau, ts, &mut f0, &mut f1);
@@ -695,6 +768,14 @@ impl Model {
         self.steps
     }
 
+    /// The rk45 integrator's work counters (None for the exact integrator).
+    pub fn rk45_stats(&self) -> Option<dynamics::dopri::Stats> {
+        match &self.integrator {
+            Integrator::Rk45 { dopri, .. } => Some(dopri.stats()),
+            Integrator::Exact { .. } => None,
+        }
+    }
+
     /// (Fy, Fz): the force the windshield exerts on car j+1's front end at the current time, N.
     pub fn forces(&self, u: &Inputs, p: &Parameters) -> (f64, f64) {
         let n = self.n_modes();
@@ -707,8 +788,9 @@ impl Model {
             synthetic: self.synthetic.as_ref(),
             file: self.file.as_ref(),
         };
-        let mut loads = vec![0.0; 2 * nc];
-        forcing.loads(self.t, &mut loads);
+        let mut loads = [0.0; 2 * (MAX_MODES + 1)];
+        let loads = &mut loads[..2 * nc];
+        forcing.loads(self.t, loads);
         let mut fy = 0.0;
         for (si, side) in Side::BOTH.iter().enumerate() {
             let x = &self.x[2 * n * si..2 * n * (si + 1)];
@@ -727,8 +809,13 @@ impl Model {
         }
         (
             fy - p.stiffness_y * u.dy - p.damping_y * u.vy,
-            -p.stiffness_z * u.dz - p.damping_z * u.vz,
+            Self::force_z(u, p),
         )
+    }
+
+    /// Fz of [`Model::forces`]: the bellows alone (the rubber's modes act laterally), N.
+    pub fn force_z(u: &Inputs, p: &Parameters) -> f64 {
+        -p.stiffness_z * u.dz - p.damping_z * u.vz
     }
 }
 
