@@ -11,12 +11,11 @@ pub mod model;
 pub mod variables;
 
 use fmi2_export::unit::no_variable;
-use fmi2_export::variables::array_index as indexed;
 use fmi2_export::{Environment, Log, ModelInfo, Unit, UnitError, UnitResult, ValueReference};
 use serde::{Deserialize, Serialize};
 
 use model::{Inputs, Model, Outputs, Parameters};
-use variables::{vr, MAX_CARS, MAX_GANGWAYS, MAX_WHEELSETS, TRACK_INPUTS};
+use variables::{real_slot, vr, RealSlot};
 
 /// The unit: parameters, inputs and (after initialisation) the model.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -80,17 +79,11 @@ impl Vehicle {
     }
 
     fn input_field(&mut self, vr: ValueReference) -> Option<&mut f64> {
-        for c in 0..TRACK_INPUTS {
-            if let Some(k) = indexed(vr, vr::track(c), MAX_WHEELSETS) {
-                return Some(&mut self.inputs.track[k][c]);
-            }
+        match real_slot(vr)? {
+            RealSlot::Track(k, c) => self.inputs.track.get_mut(k)?.get_mut(c),
+            RealSlot::GangwayForce(j, c) => self.inputs.gangway.get_mut(j)?.get_mut(c),
+            _ => None,
         }
-        for c in 0..2u32 {
-            if let Some(j) = indexed(vr, vr::GANGWAY_F + 100 * c, MAX_GANGWAYS) {
-                return Some(&mut self.inputs.gangway[j][c as usize]);
-            }
-        }
-        None
     }
 }
 
@@ -138,52 +131,32 @@ impl Unit for Vehicle {
         if let Some(v) = self.params.real(vr) {
             return Ok(v);
         }
-        for c in 0..TRACK_INPUTS {
-            if let Some(k) = indexed(vr, vr::track(c), MAX_WHEELSETS) {
-                return Ok(self.inputs.track[k][c]);
-            }
-        }
-        for c in 0..2u32 {
-            if let Some(j) = indexed(vr, vr::GANGWAY_F + 100 * c, MAX_GANGWAYS) {
-                return Ok(self.inputs.gangway[j][c as usize]);
-            }
-        }
-        if vr == vr::TRAIN_SPEED {
-            return Ok(self.params.speed);
-        }
         let o = self.outputs();
-        for c in 0..8u32 {
-            if let Some(k) = indexed(vr, vr::WHEEL + 100 * c, MAX_WHEELSETS) {
-                let w = o.and_then(|o| o.wheel.get(k));
-                return Ok(match (w, c) {
-                    (None, 0) => model::PARKED_X,
-                    (None, _) => 0.0,
-                    (Some(w), 0) => w.x,
-                    (Some(w), 1..=3) => w.on_track[c as usize - 1],
-                    (Some(w), 4 | 5) => w.q[c as usize - 4],
-                    (Some(w), _) => w.p[c as usize - 6],
-                });
-            }
-        }
-        for c in 0..4u32 {
-            if let Some(j) = indexed(vr, vr::GANGWAY + 100 * c, MAX_GANGWAYS) {
-                return Ok(o.and_then(|o| o.gangway.get(j)).map_or(0.0, |g| g[c as usize]));
-            }
-        }
-        for c in 0..6u32 {
-            if let Some(i) = indexed(vr, vr::CAR + 100 * c, MAX_CARS) {
-                return Ok(match c {
-                    0 | 1 => o.and_then(|o| o.accel.get(i)).map_or(0.0, |a| a[c as usize]),
-                    _ => o.and_then(|o| o.safety.get(i)).map_or(0.0, |s| match c {
-                        2 => s.q_max,
-                        3 => s.derailment_max,
-                        4 => s.offload_max,
-                        _ => s.overturning_max,
-                    }),
-                });
-            }
-        }
-        Err(no_variable("Real", vr))
+        let value = match real_slot(vr) {
+            Some(RealSlot::Track(k, c)) => self.inputs.track.get(k).and_then(|t| t.get(c)).copied(),
+            Some(RealSlot::GangwayForce(j, c)) => self.inputs.gangway.get(j).and_then(|g| g.get(c)).copied(),
+            Some(RealSlot::TrainSpeed) => Some(self.params.speed),
+            Some(RealSlot::Wheel(k, c)) => Some(match (o.and_then(|o| o.wheel.get(k)), c) {
+                (None, 0) => model::PARKED_X,
+                (None, _) => 0.0,
+                (Some(w), 0) => w.x,
+                (Some(w), 1..=3) => w.on_track[c - 1],
+                (Some(w), 4 | 5) => w.q[c - 4],
+                (Some(w), _) => w.p[c - 6],
+            }),
+            Some(RealSlot::Gangway(j, c)) => Some(o.and_then(|o| o.gangway.get(j)).map_or(0.0, |g| g[c])),
+            Some(RealSlot::Car(i, c)) => Some(match c {
+                0 | 1 => o.and_then(|o| o.accel.get(i)).map_or(0.0, |a| a[c]),
+                _ => o.and_then(|o| o.safety.get(i)).map_or(0.0, |s| match c {
+                    2 => s.q_max,
+                    3 => s.derailment_max,
+                    4 => s.offload_max,
+                    _ => s.overturning_max,
+                }),
+            }),
+            None => None,
+        };
+        value.ok_or_else(|| no_variable("Real", vr))
     }
 
     fn set_real(&mut self, vr: ValueReference, value: f64) -> UnitResult<()> {

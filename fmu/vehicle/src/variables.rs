@@ -69,6 +69,49 @@ pub mod vr {
     pub const STEPS: u32 = 3902;
 }
 
+/// What a Real value reference other than a parameter names (indices 0-based).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RealSlot {
+    /// Input `wheelset[k+1].track.<c>`, c in the order of `Inputs::track`.
+    Track(usize, usize),
+    /// Input `gangway[j+1].Fy` (c = 0) or `.Fz` (c = 1).
+    GangwayForce(usize, usize),
+    /// Output `wheelset[k+1].<c>`: x, Fy, Fz, Mx, Q_left, Q_right, P_left, P_right.
+    Wheel(usize, usize),
+    /// Output `gangway[j+1].<c>`: dy, dz, vy, vz.
+    Gangway(usize, usize),
+    /// Output `car[i+1].<c>`: ay, az, Q_max, derailment_max, offload_max, overturning_max.
+    Car(usize, usize),
+    /// Output `train.speed`.
+    TrainSpeed,
+}
+
+/// The slot of `vr` from its block vr / 100 (base of an array variable) and index vr % 100 (1-based
+/// element), or None.
+pub fn real_slot(vr: u32) -> Option<RealSlot> {
+    if vr == vr::TRAIN_SPEED {
+        return Some(RealSlot::TrainSpeed);
+    }
+    let (block, index) = (vr / 100, (vr % 100) as usize);
+    let e = index.checked_sub(1)?;
+    // (first block, blocks, elements, slot of (element, component)).
+    type Make = fn(usize, usize) -> RealSlot;
+    let arrays: [(u32, u32, usize, Make); 6] = [
+        (vr::TRACK / 100, 8, MAX_WHEELSETS, RealSlot::Track),
+        (vr::TRACK_ACC / 100, 3, MAX_WHEELSETS, |k, c| {
+            RealSlot::Track(k, c + 8)
+        }),
+        (vr::GANGWAY_F / 100, 2, MAX_GANGWAYS, RealSlot::GangwayForce),
+        (vr::WHEEL / 100, 8, MAX_WHEELSETS, RealSlot::Wheel),
+        (vr::GANGWAY / 100, 4, MAX_GANGWAYS, RealSlot::Gangway),
+        (vr::CAR / 100, 6, MAX_CARS, RealSlot::Car),
+    ];
+    arrays
+        .iter()
+        .find(|(first, blocks, _, _)| (*first..first + blocks).contains(&block))
+        .and_then(|&(first, _, count, make)| (e < count).then(|| make(e, (block - first) as usize)))
+}
+
 fmi2_export::real_parameters! {
     Parameters;
     speed = 20, "speed", "m/s", Some(0.0), "Constant train speed V (default 200 km/h, at most 200 m/s); passed on as train.speed";
@@ -241,5 +284,50 @@ pub fn model_info() -> ModelInfo {
         log_categories: vec![],
         default_experiment: Some(DefaultExperiment { start_time: 0.0, stop_time: 13.0, tolerance: 1e-6, step_size: 1e-3 }),
         variables: v,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use fmi2_export::variables::array_index;
+
+    use super::*;
+
+    /// The slot of every reference below 10 000 as a search through the array variables' bases finds it.
+    #[test]
+    fn real_slots_are_those_of_the_variable_bases() {
+        let search = |r: u32| {
+            let arrays: [(u32, usize, usize, fn(usize, usize) -> RealSlot); 4] = [
+                (vr::GANGWAY_F, 2, MAX_GANGWAYS, RealSlot::GangwayForce),
+                (vr::WHEEL, 8, MAX_WHEELSETS, RealSlot::Wheel),
+                (vr::GANGWAY, 4, MAX_GANGWAYS, RealSlot::Gangway),
+                (vr::CAR, 6, MAX_CARS, RealSlot::Car),
+            ];
+            let track = (0..TRACK_INPUTS)
+                .find_map(|c| array_index(r, vr::track(c), MAX_WHEELSETS).map(|k| RealSlot::Track(k, c)));
+            let arrays = arrays.iter().find_map(|&(base, n, count, make)| {
+                (0..n).find_map(|c| array_index(r, base + 100 * c as u32, count).map(|e| make(e, c)))
+            });
+            track
+                .or(arrays)
+                .or((r == vr::TRAIN_SPEED).then_some(RealSlot::TrainSpeed))
+        };
+        let mut found = 0;
+        for r in 0..10_000 {
+            assert_eq!(real_slot(r), search(r), "value reference {r}");
+            found += usize::from(search(r).is_some());
+        }
+        let inputs = MAX_WHEELSETS * TRACK_INPUTS + 2 * MAX_GANGWAYS;
+        let outputs = 8 * MAX_WHEELSETS + 4 * MAX_GANGWAYS + 6 * MAX_CARS + 1;
+        assert_eq!(found, inputs + outputs);
+        let names = model_info().variables;
+        for (r, slot) in [
+            (1001, RealSlot::Track(0, 0)),
+            (4264, RealSlot::Track(63, 10)),
+            (3716, RealSlot::Car(15, 5)),
+        ] {
+            assert_eq!(real_slot(r), Some(slot));
+            assert!(names.iter().any(|v| v.vr == r), "{r}");
+        }
     }
 }
