@@ -193,8 +193,9 @@ fn lines(spec: &ProfileSpec, ci: usize, c: Component) -> Vec<(usize, f64, f64)> 
 pub struct Profile {
     spec: ProfileSpec,
     n: usize,
-    /// Per component: values, first and second derivatives on the grid.
-    data: Vec<[Vec<f64>; 3]>,
+    /// Per grid point and component: value, first and second derivative (one point's data together,
+    /// so that a sample reads two neighbouring points).
+    points: Vec<[[f64; 3]; 4]>,
 }
 
 impl Profile {
@@ -230,15 +231,14 @@ impl Profile {
         }
         let n = 1usize << spec.log2_points;
         let d_omega = 2.0 * PI / spec.period();
-        let mut data = Vec::with_capacity(4);
+        let mut points = vec![[[0.0; 3]; 4]; n];
         for (ci, &c) in Component::ALL.iter().enumerate() {
             // c_k = √(2 S(Ω_k) ΔΩ) e^{iφ_k} on the lines inside the band.
             let mut coef = vec![(0.0f64, 0.0f64); n];
             for (k, a, phi) in lines(spec, ci, c) {
                 coef[k] = (a * phi.cos(), a * phi.sin());
             }
-            let mut out: [Vec<f64>; 3] = [Vec::new(), Vec::new(), Vec::new()];
-            for (order, o) in out.iter_mut().enumerate() {
+            for order in 0..3 {
                 // (iΩ)^order c_k, then Re Σ_k c_k e^{+i2πkp/N} by conjugate–FFT.
                 let mut buf: Vec<(f64, f64)> = coef
                     .iter()
@@ -254,11 +254,16 @@ impl Profile {
                     })
                     .collect();
                 fft(&mut buf);
-                *o = buf.iter().map(|b| b.0).collect();
+                for (point, b) in points.iter_mut().zip(&buf) {
+                    point[ci][order] = b.0;
+                }
             }
-            data.push(out);
         }
-        Ok(Self { spec: *spec, n, data })
+        Ok(Self {
+            spec: *spec,
+            n,
+            points,
+        })
     }
 
     /// The spec it was generated from.
@@ -267,16 +272,17 @@ impl Profile {
     }
 
     /// Grid values of one component (period `spec().period()`, spacing `spec().dx`).
-    pub fn grid(&self, c: Component) -> &[f64] {
+    pub fn grid(&self, c: Component) -> Vec<f64> {
         let i = Component::ALL.iter().position(|&x| x == c).unwrap_or(0);
-        &self.data[i][0]
+        self.points.iter().map(|point| point[i][0]).collect()
     }
 
     /// The four components and their x-derivatives at x (periodic).
     pub fn sample(&self, x: f64) -> Sample {
         let h = self.spec.dx;
-        let s = (x / h).rem_euclid(self.n as f64);
-        let p = (s.floor() as usize).min(self.n - 1);
+        let s = rem_euclid_pow2(x / h, self.n as f64);
+        // s ≥ 0 (or NaN): the cast is its floor.
+        let p = (s as usize).min(self.n - 1);
         let q = (p + 1) % self.n;
         let t = s - p as f64;
         // Cubic Hermite basis on [0, 1] and its derivative.
@@ -294,13 +300,32 @@ impl Profile {
             3.0 * t2 - 2.0 * t,
         );
         let mut out = Sample::default();
-        for (i, comp) in self.data.iter().enumerate() {
-            let [r, r1, r2] = comp;
-            out.r[i] = h00 * r[p] + h10 * h * r1[p] + h01 * r[q] + h11 * h * r1[q];
-            out.d1[i] = (d00 * r[p] + d01 * r[q]) / h + d10 * r1[p] + d11 * r1[q];
-            out.d2[i] = (1.0 - t) * r2[p] + t * r2[q];
+        let (Some(a), Some(b)) = (self.points.get(p), self.points.get(q)) else {
+            return out;
+        };
+        for (i, ([r_p, r1_p, r2_p], [r_q, r1_q, r2_q])) in a.iter().zip(b).enumerate() {
+            out.r[i] = h00 * r_p + h10 * h * r1_p + h01 * r_q + h11 * h * r1_q;
+            out.d1[i] = (d00 * r_p + d01 * r_q) / h + d10 * r1_p + d11 * r1_q;
+            out.d2[i] = (1.0 - t) * r2_p + t * r2_q;
         }
         out
+    }
+}
+
+/// s.rem_euclid(n) for a power of two n, bit for bit: s − n·trunc(s/n) is exact (s/n and the product
+/// are exact, and so is a difference that is representable, as fmod's is), with fmod's sign of zero;
+/// trunc by an integer cast where it is exact.
+fn rem_euclid_pow2(s: f64, n: f64) -> f64 {
+    let k = s / n;
+    let r = if k.abs() < 4.0e15 {
+        (s - n * (k as i64 as f64)).copysign(s)
+    } else {
+        s % n
+    };
+    if r < 0.0 {
+        r + n
+    } else {
+        r
     }
 }
 
@@ -429,6 +454,48 @@ mod tests {
                     })
                     .sum();
                 assert!((got / w - 1.0).abs() < 1e-5, "{comp:?}: {got} vs {w}");
+            }
+        }
+    }
+
+    /// The power-of-two remainder equals `f64::rem_euclid` bit for bit (sign of zero included) on and
+    /// around multiples of the period, for tiny, negative, huge and non-finite arguments.
+    #[test]
+    fn power_of_two_remainder_equals_rem_euclid_bit_for_bit() {
+        let mut rng = Xoshiro256PlusPlus::seed_from_u64(3);
+        for n in [16.0, 4096.0, 32768.0, 4_194_304.0] {
+            let mut xs = vec![
+                0.0,
+                -0.0,
+                1e-300,
+                -1e-300,
+                1e-20,
+                -1e-20,
+                n,
+                -n,
+                3.0 * n,
+                -3.0 * n,
+                4.1e15 * n,
+            ];
+            xs.extend([
+                -4.1e15 * n,
+                1e300,
+                -1e300,
+                f64::INFINITY,
+                f64::NEG_INFINITY,
+                f64::NAN,
+            ]);
+            for _ in 0..200_000 {
+                let (m, e): (f64, i32) = (rng.gen::<f64>() - 0.5, rng.gen_range(-60..70));
+                let x = m * 2f64.powi(e) * n;
+                xs.extend([x, x.round(), (x / n).round() * n, (x / n).round() * n + 1e-9 * x]);
+            }
+            for x in xs {
+                let (got, want) = (rem_euclid_pow2(x, n), x.rem_euclid(n));
+                assert!(
+                    got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan()),
+                    "{x} mod {n}: {got} vs {want}"
+                );
             }
         }
     }

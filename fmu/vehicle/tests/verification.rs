@@ -211,7 +211,7 @@ fn irregularity_psd_matches_the_german_spectra() {
         for seed in 0..seeds {
             spec.seed = first_seed + seed;
             let p = Profile::generate(&spec).unwrap();
-            per_seed.push(Component::ALL.map(|c| welch(p.grid(c), spec.dx, seg)));
+            per_seed.push(Component::ALL.map(|c| welch(&p.grid(c), spec.dx, seg)));
         }
         let d_omega = 2.0 * PI / (seg as f64 * spec.dx);
         let (w_min, w_max) = (2.0 * PI / spec.lambda_max, 2.0 * PI / spec.lambda_min);
