@@ -245,7 +245,8 @@ fn iterative(
         order,
         group,
     })
-    .with_predictor(args.predictor.into());
+    .with_predictor(args.predictor.into())
+    .with_threads(args.threads);
     match args.quasi_newton {
         Some(reuse) => it.with_quasi_newton(reuse),
         None => it,
