@@ -319,6 +319,33 @@ pub struct SyntheticLoad {
 
 const PROCESSES: usize = 1 + SYNTHETIC_BANDS;
 
+/// A [`SyntheticLoad`]'s samples with the bookkeeping of [`SyntheticLoad::bracket`] done once.
+#[derive(Clone, Copy, Debug)]
+pub struct SyntheticView<'a> {
+    t0: f64,
+    dt: f64,
+    /// Grid index of samples[0].
+    first: u64,
+    /// Largest grid index a bracket may start at.
+    last: u64,
+    samples: &'a [f64],
+    channels: usize,
+}
+
+impl<'a> SyntheticView<'a> {
+    /// [`SyntheticLoad::bracket`] at t: the same samples and the same fraction u.
+    #[inline]
+    pub fn bracket(&self, t: f64) -> (&'a [f64], &'a [f64], f64) {
+        let nc = self.channels;
+        let x = (t - self.t0) / self.dt;
+        let j = (x as u64).clamp(self.first, self.last);
+        let u = (x - j as f64).clamp(0.0, 1.0);
+        let a = (j - self.first) as usize * nc;
+        let (va, vb) = self.samples[a..a + 2 * nc].split_at(nc);
+        (va, vb, u)
+    }
+}
+
 impl SyntheticLoad {
     /// Build the generator for the given modal data and surface.
     pub fn new(
@@ -385,21 +412,25 @@ impl SyntheticLoad {
         }
         let count = (need + 1 - have) as usize;
         let per_side = self.channels / 2;
-        self.buffer.reserve(count * self.channels);
+        let start = self.buffer.len();
+        self.buffer.resize(start + count * self.channels, 0.0);
         let mut eta = [0.0; 2 * PROCESSES];
-        for _ in 0..count {
+        for row in self.buffer[start..].chunks_exact_mut(self.channels) {
             for (e, n) in eta.iter_mut().zip(self.noise.iter_mut()) {
                 *e = n.sample();
             }
-            for (side, x) in eta.chunks_exact(PROCESSES).enumerate() {
-                for ch in side * per_side..(side + 1) * per_side {
-                    let c = &self.coef[ch * PROCESSES..(ch + 1) * PROCESSES];
-                    let mut v = self.mean[ch];
-                    for r in 0..PROCESSES {
-                        v += c[r] * x[r];
-                    }
-                    self.buffer.push(v);
+            // Written in place (was a push per value): v = mean + c_0·η_0 + c_1·η_1 + … in that order.
+            let channels = row
+                .iter_mut()
+                .zip(&self.mean)
+                .zip(self.coef.chunks_exact(PROCESSES));
+            for (ch, ((out, &mean), c)) in channels.enumerate() {
+                let x = &eta[(ch / per_side) * PROCESSES..][..PROCESSES];
+                let mut v = mean;
+                for r in 0..PROCESSES {
+                    v += c[r] * x[r];
                 }
+                *out = v;
             }
         }
     }
@@ -446,6 +477,20 @@ impl SyntheticLoad {
         let ab = self.buffer.get(a..a + 2 * nc)?;
         let (va, vb) = ab.split_at(nc);
         Some((va, vb, u))
+    }
+
+    /// The samples as they stand, for many [`SyntheticView::bracket`] calls while the buffer does
+    /// not change (one rk45 communication step); None before two samples exist.
+    pub fn view(&self) -> Option<SyntheticView<'_>> {
+        let available = self.samples();
+        (available >= 2).then(|| SyntheticView {
+            t0: self.t0,
+            dt: self.dt,
+            first: self.first,
+            last: self.first + available - 2,
+            samples: &self.buffer[self.offset..],
+            channels: self.channels,
+        })
     }
 
     /// Call `f(time, row)` for every sample strictly between t_a and t_b (covered by `ensure`).

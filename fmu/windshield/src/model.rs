@@ -8,11 +8,12 @@
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use dynamics::dopri::{Ode, Tolerances};
+use dynamics::dopri::Tolerances;
 use dynamics::sdof::{ExactBank, Oscillator};
 use fmi2_export::{Environment, Log, UnitError, UnitResult};
 use serde::{Deserialize, Serialize};
 
+use crate::forcing::{Forcing, Held, ModalRhs};
 use crate::load::{Projection, SampledLoad, SyntheticLoad, SyntheticSpec, SYNTHETIC_BAND};
 use crate::mapping::Surface;
 use crate::modal::ModalData;
@@ -123,108 +124,6 @@ pub struct Model {
     x: Vec<f64>,
     t: f64,
     steps: u64,
-}
-
-/// Everything the right-hand side needs at one instant.
-struct Forcing<'a> {
-    osc: &'a [Oscillator],
-    held: &'a [f64],
-    q_dyn: f64,
-    synthetic: Option<&'a SyntheticLoad>,
-    file: Option<&'a SampledLoad>,
-}
-
-impl Forcing<'_> {
-    /// All load channels at t: per side n modal loads per unit mass and the reaction channel.
-    fn loads(&self, t: f64, out: &mut [f64]) {
-        out.copy_from_slice(self.held);
-        if let Some(s) = self.synthetic {
-            s.add_to(t, self.q_dyn, out);
-        }
-        if let Some(f) = self.file {
-            f.add_to(t, out);
-        }
-    }
-
-    /// The modal load channels at t (the reaction channels are left as held): the values of
-    /// [`Forcing::loads`] in those channels, computed by the same operations.
-    #[inline]
-    fn modal_loads(&self, t: f64, out: &mut [f64]) {
-        match (self.synthetic, self.file) {
-            (Some(s), None) => {
-                out.copy_from_slice(self.held);
-                let Some((va, vb, u)) = s.bracket(t) else {
-                    return;
-                };
-                let nc = self.osc.len() + 1;
-                for ((o, a), b) in out
-                    .chunks_exact_mut(nc)
-                    .zip(va.chunks_exact(nc))
-                    .zip(vb.chunks_exact(nc))
-                {
-                    let n = nc - 1;
-                    for ((o, a), b) in o[..n].iter_mut().zip(&a[..n]).zip(&b[..n]) {
-                        *o += self.q_dyn * (a + u * (b - a));
-                    }
-                }
-            }
-            _ => self.loads(t, out),
-        }
-    }
-}
-
-/// The right-hand side with the modal coefficients 2ζω and ω² formed once per step (the products
-/// rhs formed per call, in the same order: (2·ζ)·ω and ω·ω).
-struct ModalRhs<'a> {
-    forcing: Forcing<'a>,
-    /// (2ζ_iω_i, ω_i²) per mode.
-    coef: [(f64, f64); MAX_MODES],
-}
-
-impl<'a> ModalRhs<'a> {
-    fn new(forcing: Forcing<'a>) -> Self {
-        let mut coef = [(0.0, 0.0); MAX_MODES];
-        for (c, o) in coef.iter_mut().zip(forcing.osc) {
-            *c = (2.0 * o.zeta * o.omega, o.omega * o.omega);
-        }
-        Self { forcing, coef }
-    }
-}
-
-impl Ode for ModalRhs<'_> {
-    fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) {
-        let n = self.forcing.osc.len();
-        let mut a = [0.0; 2 * (MAX_MODES + 1)];
-        let a = &mut a[..2 * (n + 1)];
-        self.forcing.modal_loads(t, a);
-        let coef = &self.coef[..n];
-        for ((x, d), a) in y
-            .chunks_exact(2 * n)
-            .zip(dy.chunks_exact_mut(2 * n))
-            .zip(a.chunks_exact(n + 1))
-        {
-            let (xy, xv) = x.split_at(n);
-            let (dd, dv) = d.split_at_mut(n);
-            dd.copy_from_slice(xv);
-            // Eq. 19: ÿ = f/M − 2ζω ẏ − ω² y.
-            for ((((dv, &(c1, c2)), a), v), y) in dv.iter_mut().zip(coef).zip(&a[..n]).zip(xv).zip(xy) {
-                *dv = a - c1 * v - c2 * y;
-            }
-        }
-    }
-}
-
-/// The forcing constants of [`Model::held`] (2·(n_modes + 1) of them), without an allocation.
-struct Held {
-    values: [f64; 2 * (MAX_MODES + 1)],
-    len: usize,
-}
-
-impl std::ops::Deref for Held {
-    type Target = [f64];
-    fn deref(&self) -> &[f64] {
-        &self.values[..self.len]
-    }
 }
 
 fn fail(message: String) -> UnitError {
