@@ -313,3 +313,108 @@ impl CarMatrices {
         f
     }
 }
+
+// The primary suspension joins each wheelset only to its own bogie and M is diagonal (assembly above),
+// so K_fw, C_fw are zero outside the 5 × 6 blocks (bogie b's rows 5 + 5b …, its wheelsets' columns
+// 6b …), K_wf, C_wf outside their transposes and K_ww, C_ww outside the wheelsets' 3 × 3 diagonal
+// blocks. The products below take only those blocks, each summed in the column order of nalgebra's
+// dense product, so they equal it bit for bit (up to the sign of an exact zero).
+
+/// A q for a free × wheelset block A (K_fw or C_fw).
+pub fn fw_mul(a: &Mfw, q: &Vw) -> Vf {
+    let mut y = Vf::zeros();
+    for b in 0..2 {
+        let block = a.fixed_view::<5, 6>(5 + 5 * b, 6 * b) * q.fixed_rows::<6>(6 * b);
+        y.fixed_rows_mut::<5>(5 + 5 * b).copy_from(&block);
+    }
+    y
+}
+
+/// A u for a wheelset × free block A (K_wf or C_wf).
+pub fn wf_mul(a: &Mwf, u: &Vf) -> Vw {
+    let mut y = Vw::zeros();
+    for b in 0..2 {
+        let block = a.fixed_view::<6, 5>(6 * b, 5 + 5 * b) * u.fixed_rows::<5>(5 + 5 * b);
+        y.fixed_rows_mut::<6>(6 * b).copy_from(&block);
+    }
+    y
+}
+
+/// A q for a wheelset × wheelset block A (K_ww or C_ww).
+pub fn ww_mul(a: &Mww, q: &Vw) -> Vw {
+    let mut y = Vw::zeros();
+    for w in 0..4 {
+        let block = a.fixed_view::<3, 3>(3 * w, 3 * w) * q.fixed_rows::<3>(3 * w);
+        y.fixed_rows_mut::<3>(3 * w).copy_from(&block);
+    }
+    y
+}
+
+/// M x for the diagonal mass matrix M_ff.
+pub fn diagonal_mul(m: &Mff, x: &Vf) -> Vf {
+    Vf::from_fn(|i, _| m[(i, i)] * x[i])
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+    use super::*;
+    use crate::data::{VehicleData, BUNDLED};
+
+    /// The blocks hold every nonzero of the bundled car types' matrices, and the block products equal
+    /// the dense ones bit for bit on vectors of mixed signs and magnitudes.
+    #[test]
+    fn block_products_equal_the_dense_products() {
+        let data = VehicleData::parse(BUNDLED, "crh2.toml").unwrap();
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for ct in data.car.values() {
+            let km = CarMatrices::assemble(ct, &data.general).unwrap();
+            for a in [&km.k_fw, &km.c_fw] {
+                let nonzero = a.iter().filter(|v| **v != 0.0).count();
+                assert!(
+                    nonzero > 0 && nonzero <= 60,
+                    "{nonzero} nonzeros in a free × wheelset block"
+                );
+            }
+            for _ in 0..200 {
+                let scale = 10f64.powi((next() * 12.0) as i32);
+                let q = Vw::from_fn(|_, _| next() * scale);
+                let u = Vf::from_fn(|_, _| next() * scale);
+                for (a, at) in [(&km.k_fw, &km.k_wf), (&km.c_fw, &km.c_wf)] {
+                    assert_eq!(fw_mul(a, &q), a * q);
+                    assert_eq!(wf_mul(at, &u), at * u);
+                }
+                for a in [&km.k_ww, &km.c_ww] {
+                    assert_eq!(ww_mul(a, &q), a * q);
+                }
+                assert_eq!(diagonal_mul(&km.m_ff, &u), km.m_ff * u);
+            }
+            // Outside the blocks: zero.
+            for (i, j) in (0..NF).flat_map(|i| (0..NW).map(move |j| (i, j))) {
+                let inside = i >= 5 && (i - 5) / 5 == j / 6;
+                if !inside {
+                    assert_eq!(
+                        (km.k_fw[(i, j)], km.c_fw[(i, j)], km.k_wf[(j, i)], km.c_wf[(j, i)]),
+                        (0.0, 0.0, 0.0, 0.0)
+                    );
+                }
+            }
+            for (i, j) in (0..NW).flat_map(|i| (0..NW).map(move |j| (i, j))) {
+                if i / 3 != j / 3 {
+                    assert_eq!((km.k_ww[(i, j)], km.c_ww[(i, j)]), (0.0, 0.0));
+                }
+            }
+            for (i, j) in (0..NF).flat_map(|i| (0..NF).map(move |j| (i, j))) {
+                if i != j {
+                    assert_eq!(km.m_ff[(i, j)], 0.0);
+                }
+            }
+        }
+    }
+}

@@ -14,7 +14,7 @@ use fmi2_export::{Environment, Log, UnitError, UnitResult};
 use serde::{Deserialize, Serialize};
 
 pub use crate::aero::car_wind;
-use crate::car::{CarMatrices, Mff, Vf, Vw, NF};
+use crate::car::{diagonal_mul, fw_mul, wf_mul, ww_mul, CarMatrices, Mff, Vf, Vw, NF};
 use crate::data::{VehicleData, BUNDLED, BUNDLED_NAME};
 use crate::hertz::{HertzCar, M27, V27};
 use crate::variables::{MAX_CARS, MAX_GANGWAYS, MAX_WHEELSETS};
@@ -604,11 +604,11 @@ impl Model {
                 let kinv = &inv[core.cars[i].kind];
                 let st = &mut self.state[i];
                 // F = F_ext − K_fw q_w − C_fw q̇_w (the wheelsets drive the car through the primary suspension).
-                let f = f_ext - km.k_fw * q - km.c_fw * qd;
+                let f = f_ext - fw_mul(&km.k_fw, &q) - fw_mul(&km.c_fw, &qd);
                 // F̂ = F + M(a0 u + a2 v + a3 a) + C(a1 u + a4 v + a5 a).
                 let mterm = st.u * nm.a0 + st.v * nm.a2 + st.a * nm.a3;
                 let cterm = st.u * nm.a1 + st.v * nm.a4 + st.a * nm.a5;
-                let f_hat = f + km.m_ff * mterm + km.c_ff * cterm;
+                let f_hat = f + diagonal_mul(&km.m_ff, &mterm) + km.c_ff * cterm;
                 let u_new = kinv * f_hat;
                 let a_new = (u_new - st.u) * nm.a0 - st.v * nm.a2 - st.a * nm.a3;
                 st.v += st.a * nm.a6 + a_new * nm.a7;

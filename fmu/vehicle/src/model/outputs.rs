@@ -81,7 +81,10 @@ impl Model {
             let km = &core.kinds[car.kind];
             let st = &self.state[i];
             // Generalised suspension forces on the wheelsets, F_s = −(K_wf u + K_ww q_w + C_wf u̇ + C_ww q̇_w).
-            let f_s = -(km.k_wf * st.u + km.k_ww * q + km.c_wf * st.v + km.c_ww * qd);
+            let f_s = -(wf_mul(&km.k_wf, &st.u)
+                + ww_mul(&km.k_ww, &q)
+                + wf_mul(&km.c_wf, &st.v)
+                + ww_mul(&km.c_ww, &qd));
             let mut safety = self.outputs.safety[i];
             let hertz = core
                 .hertz
