@@ -21,9 +21,13 @@ pub struct Bridge {
     pub params: Parameters,
     /// Inputs as last set.
     pub inputs: Inputs,
-    /// Outputs at the current time.
+    /// Outputs at the current time, as of the last step (a load moved since is in `moved`).
     pub outputs: Outputs,
     model: Option<Box<Model>>,
+    /// Loads (bit k) whose position was set since their outputs were evaluated: `get_real`
+    /// evaluates them at the new position, the next step refreshes all.
+    #[serde(default)]
+    moved: u64,
 }
 
 impl Bridge {
@@ -61,6 +65,7 @@ impl Bridge {
     fn refresh_outputs(&mut self) {
         if let Some(m) = &self.model {
             m.outputs(&self.inputs, &mut self.outputs);
+            self.moved = 0;
         }
     }
 
@@ -128,7 +133,17 @@ impl Unit for Bridge {
         // Arrays: value reference = base + k (k = 1 … count), the bases 100 apart (variables.rs).
         let (base, k) = (vr - vr % 100, (vr % 100) as usize);
         let loads = (1..=MAX_LOADS).contains(&k);
-        let (i, o) = (&self.inputs, &self.outputs);
+        let evaluated;
+        let o = match &self.model {
+            Some(m) if loads && self.moved >> (k - 1) & 1 == 1 => {
+                let mut out = self.outputs.clone();
+                m.load_outputs(&self.inputs, k - 1, &mut out);
+                evaluated = out;
+                &evaluated
+            }
+            _ => &self.outputs,
+        };
+        let i = &self.inputs;
         let at3 = |a: &Vec<[f64; 3]>, c: u32| a.get(k - 1).map_or(0.0, |x| x[c as usize]);
         let value = match base {
             vr::LOAD_X if loads => i.x[k - 1],
@@ -169,13 +184,11 @@ impl Unit for Bridge {
             )));
         };
         *f = value;
-        // A new load position changes that load's outputs only (refreshing all 64 on each of the
-        // 64 positions set per exchange cost 64× the work).
+        // A new load position changes that load's outputs only, evaluated when read (a master sets
+        // the positions before each step and reads after it, when all are refreshed anyway).
         if let Some(k) = indexed(vr, vr::LOAD_X, MAX_LOADS) {
             match &self.model {
-                Some(m) if self.outputs.d.len() == MAX_LOADS => {
-                    m.load_outputs(&self.inputs, k, &mut self.outputs)
-                }
+                Some(_) if self.outputs.d.len() == MAX_LOADS => self.moved |= 1 << k,
                 _ => self.refresh_outputs(),
             }
         }
@@ -273,7 +286,7 @@ mod tests {
     /// Setting a load position refreshes that load's outputs only; the result is bit-identical to
     /// recomputing all outputs.
     #[test]
-    fn a_new_load_position_gives_the_outputs_of_a_full_refresh() {
+    fn a_new_load_position_reads_as_after_a_full_refresh() {
         for n_modes in [0, 20] {
             let mut b = Bridge::with_params(Parameters {
                 n_modes,
@@ -293,7 +306,17 @@ mod tests {
                 }
                 let mut full = b.clone();
                 full.refresh_outputs();
-                assert_eq!(b.outputs, full.outputs, "n_modes {n_modes}, step {n}");
+                for v in variables::model_info().variables {
+                    if v.name.starts_with("load[") {
+                        let fresh = full.get_real(v.vr).unwrap();
+                        assert_eq!(
+                            b.get_real(v.vr).unwrap(),
+                            fresh,
+                            "n_modes {n_modes}, step {n}: {}",
+                            v.name
+                        );
+                    }
+                }
                 b.advance(t).unwrap();
             }
             assert!(b.outputs.d.iter().any(|d| d[1] != 0.0));

@@ -119,6 +119,30 @@ fn worst(got: &Outputs, want: &Outputs, n_spans: usize) -> f64 {
     w
 }
 
+/// The track and midspan outputs as an importer reads them (`get_real`).
+fn read(b: &Bridge) -> Outputs {
+    let get = |base: u32, k: usize| b.get_real(base + k as u32 + 1).unwrap();
+    let three = |base: u32, k: usize| [get(base, k), get(base + 100, k), get(base + 200, k)];
+    Outputs {
+        d: (0..MAX_LOADS).map(|k| three(vr::LOAD_DY, k)).collect(),
+        v: (0..MAX_LOADS).map(|k| three(vr::LOAD_DY + 300, k)).collect(),
+        slope: (0..MAX_LOADS)
+            .map(|k| [get(vr::LOAD_DY + 600, k), get(vr::LOAD_DY + 700, k)])
+            .collect(),
+        a: (0..MAX_LOADS).map(|k| three(vr::LOAD_AY, k)).collect(),
+        mid: (0..b.outputs.mid.len())
+            .map(|s| {
+                [
+                    get(vr::MID, s),
+                    get(vr::MID + 100, s),
+                    get(vr::MID + 200, s),
+                    get(vr::MID + 300, s),
+                ]
+            })
+            .collect(),
+    }
+}
+
 #[test]
 fn modal_outputs_equal_a_direct_evaluation_of_the_physical_state() {
     let p = windy(40);
@@ -133,11 +157,11 @@ fn modal_outputs_equal_a_direct_evaluation_of_the_physical_state() {
         place(&mut b, 30.0 + SPEED * t + 7.0 * (n % 3) as f64);
         let m = b.model().unwrap();
         let want = reference(m, &b.inputs.x, p.track_eccentricity, p.track_height);
-        moved = moved.max(worst(&b.outputs, &want, 3));
+        moved = moved.max(worst(&read(&b), &want, 3));
         b.do_step(t - 1e-3, 1e-3, &NoLog).unwrap();
         let m = b.model().unwrap();
         let want = reference(m, &b.inputs.x, p.track_eccentricity, p.track_height);
-        stepped = stepped.max(worst(&b.outputs, &want, 3));
+        stepped = stepped.max(worst(&read(&b), &want, 3));
     }
     println!("max relative difference: after set_real(x) {moved:.2e}, after do_step {stepped:.2e}");
     assert!(moved < 1e-12 && stepped < 1e-12);
