@@ -8,6 +8,7 @@ pub mod load;
 pub mod mapping;
 pub mod modal;
 pub mod model;
+pub mod noise_bank;
 pub mod pressure;
 pub mod probe_frame;
 pub mod rk45;

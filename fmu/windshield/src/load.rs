@@ -6,11 +6,11 @@
 
 use std::sync::Arc;
 
-use dynamics::noise::BandLimitedNoise;
 use serde::{Deserialize, Serialize};
 
 use crate::mapping::{area_unit_weights, Surface, GRID_SPACING};
 use crate::modal::ModalData;
+use crate::noise_bank::{NoiseBank, LANES};
 use crate::pressure::{PressureRecord, Side};
 
 /// Per-point projection coefficients: channel c of side σ gets Σ_k proj[c][k]·F_k.
@@ -308,8 +308,8 @@ pub struct SyntheticLoad {
     mean: Vec<f64>,
     /// Channel × process coefficients, row-major (each side's channels use that side's processes).
     coef: Vec<f64>,
-    /// Per side: 1 common + SYNTHETIC_BANDS processes.
-    noise: Vec<BandLimitedNoise>,
+    /// Per side: 1 common + SYNTHETIC_BANDS processes (`dynamics::noise::BandLimitedNoise`'s).
+    noise: NoiseBank,
     /// Grid index of the first sample kept.
     first: u64,
     /// Samples × channels, row-major; `offset` values at the front are already dropped.
@@ -318,6 +318,7 @@ pub struct SyntheticLoad {
 }
 
 const PROCESSES: usize = 1 + SYNTHETIC_BANDS;
+const _: () = assert!(LANES == 2 * PROCESSES);
 
 /// A [`SyntheticLoad`]'s samples with the bookkeeping of [`SyntheticLoad::bracket`] done once.
 #[derive(Clone, Copy, Debug)]
@@ -374,14 +375,10 @@ impl SyntheticLoad {
                 }
             }
         }
-        let template = BandLimitedNoise::new(SYNTHETIC_BAND.0, SYNTHETIC_BAND.1, spec.dt, spec.seed)?;
-        let noise = (0..2 * PROCESSES)
-            .map(|r| {
-                template.fork(splitmix(
-                    splitmix(splitmix(spec.seed) ^ spec.position as u64) ^ r as u64,
-                ))
-            })
-            .collect();
+        let seeds = std::array::from_fn(|r| {
+            splitmix(splitmix(splitmix(spec.seed) ^ spec.position as u64) ^ r as u64)
+        });
+        let noise = NoiseBank::new(SYNTHETIC_BAND.0, SYNTHETIC_BAND.1, spec.dt, seeds)?;
         Ok(Self {
             t0: spec.t0,
             dt: spec.dt,
@@ -414,11 +411,9 @@ impl SyntheticLoad {
         let per_side = self.channels / 2;
         let start = self.buffer.len();
         self.buffer.resize(start + count * self.channels, 0.0);
-        let mut eta = [0.0; 2 * PROCESSES];
+        let mut eta = [0.0; LANES];
         for row in self.buffer[start..].chunks_exact_mut(self.channels) {
-            for (e, n) in eta.iter_mut().zip(self.noise.iter_mut()) {
-                *e = n.sample();
-            }
+            self.noise.sample(&mut eta);
             // Written in place (was a push per value): v = mean + c_0·η_0 + c_1·η_1 + … in that order.
             let channels = row
                 .iter_mut()
