@@ -89,27 +89,44 @@ pub enum RealSlot {
 /// The slot of `vr` from its block vr / 100 (base of an array variable) and index vr % 100 (1-based
 /// element), or None.
 pub fn real_slot(vr: u32) -> Option<RealSlot> {
+    const TRACK: u32 = vr::TRACK / 100;
+    const TRACK_ACC: u32 = vr::TRACK_ACC / 100;
+    const GANGWAY_F: u32 = vr::GANGWAY_F / 100;
+    const WHEEL: u32 = vr::WHEEL / 100;
+    const GANGWAY: u32 = vr::GANGWAY / 100;
+    const CAR: u32 = vr::CAR / 100;
+    // Last blocks: first + components − 1.
+    const TRACK_END: u32 = TRACK + 7;
+    const TRACK_ACC_END: u32 = TRACK_ACC + 2;
+    const GANGWAY_F_END: u32 = GANGWAY_F + 1;
+    const WHEEL_END: u32 = WHEEL + 7;
+    const GANGWAY_END: u32 = GANGWAY + 3;
+    const CAR_END: u32 = CAR + 5;
     if vr == vr::TRAIN_SPEED {
         return Some(RealSlot::TrainSpeed);
     }
-    let (block, index) = (vr / 100, (vr % 100) as usize);
-    let e = index.checked_sub(1)?;
-    // (first block, blocks, elements, slot of (element, component)).
-    type Make = fn(usize, usize) -> RealSlot;
-    let arrays: [(u32, u32, usize, Make); 6] = [
-        (vr::TRACK / 100, 8, MAX_WHEELSETS, RealSlot::Track),
-        (vr::TRACK_ACC / 100, 3, MAX_WHEELSETS, |k, c| {
-            RealSlot::Track(k, c + 8)
-        }),
-        (vr::GANGWAY_F / 100, 2, MAX_GANGWAYS, RealSlot::GangwayForce),
-        (vr::WHEEL / 100, 8, MAX_WHEELSETS, RealSlot::Wheel),
-        (vr::GANGWAY / 100, 4, MAX_GANGWAYS, RealSlot::Gangway),
-        (vr::CAR / 100, 6, MAX_CARS, RealSlot::Car),
-    ];
-    arrays
-        .iter()
-        .find(|(first, blocks, _, _)| (*first..first + blocks).contains(&block))
-        .and_then(|&(first, _, count, make)| (e < count).then(|| make(e, (block - first) as usize)))
+    let (block, e) = (vr / 100, ((vr % 100) as usize).checked_sub(1)?);
+    let (first, count) = match block {
+        TRACK..=TRACK_END => (TRACK, MAX_WHEELSETS),
+        TRACK_ACC..=TRACK_ACC_END => (TRACK_ACC, MAX_WHEELSETS),
+        GANGWAY_F..=GANGWAY_F_END => (GANGWAY_F, MAX_GANGWAYS),
+        WHEEL..=WHEEL_END => (WHEEL, MAX_WHEELSETS),
+        GANGWAY..=GANGWAY_END => (GANGWAY, MAX_GANGWAYS),
+        CAR..=CAR_END => (CAR, MAX_CARS),
+        _ => return None,
+    };
+    if e >= count {
+        return None;
+    }
+    let c = (block - first) as usize;
+    Some(match first {
+        TRACK => RealSlot::Track(e, c),
+        TRACK_ACC => RealSlot::Track(e, c + 8),
+        GANGWAY_F => RealSlot::GangwayForce(e, c),
+        WHEEL => RealSlot::Wheel(e, c),
+        GANGWAY => RealSlot::Gangway(e, c),
+        _ => RealSlot::Car(e, c),
+    })
 }
 
 fmi2_export::real_parameters! {
@@ -297,7 +314,8 @@ mod tests {
     #[test]
     fn real_slots_are_those_of_the_variable_bases() {
         let search = |r: u32| {
-            let arrays: [(u32, usize, usize, fn(usize, usize) -> RealSlot); 4] = [
+            type Make = fn(usize, usize) -> RealSlot;
+            let arrays: [(u32, usize, usize, Make); 4] = [
                 (vr::GANGWAY_F, 2, MAX_GANGWAYS, RealSlot::GangwayForce),
                 (vr::WHEEL, 8, MAX_WHEELSETS, RealSlot::Wheel),
                 (vr::GANGWAY, 4, MAX_GANGWAYS, RealSlot::Gangway),
