@@ -302,6 +302,15 @@ impl Coupled {
         }
     }
 
+    /// As [`Coupled::gather`] for the connections `ks` into unit `u` only.
+    pub fn gather_some(&mut self, u: usize, ks: &[usize]) {
+        for &k in ks {
+            let i = self.slots[u].incoming[k];
+            let value = i.arrive(self.slots[i.from_unit].observed.get(i.base, i.from_slot));
+            self.slots[u].inputs.set(i.base, i.to_slot, value);
+        }
+    }
+
     /// The number of connections feeding unit `u`.
     pub fn incoming(&self, u: usize) -> usize {
         self.slots[u].incoming.len()

@@ -103,6 +103,8 @@ pub struct Iterative {
     history: Vec<Vec<f64>>,
     /// The iterated connections: (destination unit, index of the connection into it).
     iterated: Vec<(usize, usize)>,
+    /// Per unit, its connections that are not iterated (gathered before each of its steps).
+    plain: Vec<Vec<usize>>,
     /// The iterated units, in sweep order.
     members: Vec<usize>,
     /// The units stepped once after the group, in order.
@@ -191,7 +193,7 @@ impl Iterative {
         let mut next = 0;
         for &u in &self.members {
             if o.gauss_seidel {
-                coupled.gather(u);
+                coupled.gather_some(u, &self.plain[u]);
             }
             while let Some(&(v, k)) = self.iterated.get(next) {
                 if v != u {
@@ -366,6 +368,14 @@ impl Algorithm for Iterative {
                 }
             }
         }
+        let iterated: std::collections::HashSet<(usize, usize)> = self.iterated.iter().copied().collect();
+        self.plain = (0..n)
+            .map(|u| {
+                (0..coupled.incoming(u))
+                    .filter(|&k| !iterated.contains(&(u, k)))
+                    .collect()
+            })
+            .collect();
         self.pool = self.after_pool(coupled)?;
         Ok(())
     }
