@@ -161,6 +161,9 @@ struct Node {
     dof: [Dof; 6],
 }
 
+/// Per node, the equation numbers of u, v, w, θx, θy, θz (None = fixed).
+type Equations = Vec<[Option<usize>; 6]>;
+
 impl BridgeSpec {
     /// Check every value; the message names the parameter.
     pub fn validate(&self) -> Result<(), String> {
@@ -215,7 +218,8 @@ impl BridgeSpec {
         let mut deck_elements: Vec<(usize, usize)> = Vec::new();
         let mut pier_elements: Vec<(usize, usize)> = Vec::new();
         let mut span_nodes: Vec<Vec<usize>> = Vec::new();
-        let mut pier_tops: Vec<usize> = Vec::new();
+        // The nodes of each pier, top → base.
+        let mut piers: Vec<Vec<usize>> = Vec::new();
         let free = [Dof::Free; 6];
         for s in 0..self.n_spans {
             let xb = self.bearing_x(s);
@@ -249,13 +253,13 @@ impl BridgeSpec {
             let start_support = if s == 0 || self.rigid_supports {
                 None
             } else {
-                pier_tops.get(s - 1).copied()
+                piers.get(s - 1).and_then(|p| p.first()).copied()
             };
             nodes[ids[first_bearing]].dof = bearing(start_support, true);
             if s + 1 < self.n_spans && !self.rigid_supports {
-                // Pier s under the joint between spans s and s+1, numbered top → base.
+                // Pier s under the joint between spans s and s+1, built top → base.
                 let xp = xb + self.bearing_spacing + overhang + 0.5 * self.joint_gap;
-                let mut prev = None;
+                let mut pier = Vec::with_capacity(self.pier_elements + 1);
                 for e in 0..=self.pier_elements {
                     let z = -self.pier_height * e as f64 / self.pier_elements as f64;
                     let dof = if e == self.pier_elements {
@@ -265,52 +269,39 @@ impl BridgeSpec {
                     };
                     nodes.push(Node { p: [xp, 0.0, z], dof });
                     let id = nodes.len() - 1;
-                    if let Some(p) = prev {
-                        pier_elements.push((p, id));
-                    } else {
-                        pier_tops.push(id);
+                    if let Some(&above) = pier.last() {
+                        pier_elements.push((above, id));
                     }
-                    prev = Some(id);
+                    pier.push(id);
                 }
+                piers.push(pier);
             }
             let end_support = if s + 1 == self.n_spans || self.rigid_supports {
                 None
             } else {
-                pier_tops.get(s).copied()
+                piers.get(s).and_then(|p| p.first()).copied()
             };
             nodes[ids[last_bearing]].dof = bearing(end_support, false);
             span_nodes.push(ids);
-        }
-        // Equation numbers in node order; ties resolved to the pier top's equations.
-        let mut eq: Vec<[Option<usize>; 6]> = vec![[None; 6]; nodes.len()];
-        let mut n = 0;
-        for (i, node) in nodes.iter().enumerate() {
-            for c in 0..6 {
-                if node.dof[c] == Dof::Free {
-                    eq[i][c] = Some(n);
-                    n += 1;
-                }
-            }
-        }
-        for (i, node) in nodes.iter().enumerate() {
-            for c in 0..6 {
-                if let Dof::Tied(master) = node.dof[c] {
-                    eq[i][c] = eq[master][c];
-                }
-            }
         }
         let all: Vec<(usize, usize, &Section)> = deck_elements
             .iter()
             .map(|&(a, b)| (a, b, &self.deck))
             .chain(pier_elements.iter().map(|&(a, b)| (a, b, &self.pier)))
             .collect();
-        let mut band = 0;
-        for &(a, b, _) in &all {
-            let d: Vec<usize> = eq[a].iter().chain(eq[b].iter()).flatten().copied().collect();
-            if let (Some(lo), Some(hi)) = (d.iter().min(), d.iter().max()) {
-                band = band.max(hi - lo);
-            }
-        }
+        // The threaded order, or plain node order with the ties at the pier top where that is narrower.
+        let threaded = threaded_order(&span_nodes, &piers, usize::from(with_overhang));
+        let (eq, n, band) = [(threaded, true), ((0..nodes.len()).collect(), false)]
+            .iter()
+            .map(|(order, at_first)| {
+                let (eq, n) = number(&nodes, order, *at_first)?;
+                let band = half_bandwidth(&eq, &all);
+                Ok((eq, n, band))
+            })
+            .collect::<Result<Vec<_>, String>>()?
+            .into_iter()
+            .min_by_key(|&(_, _, band)| band)
+            .ok_or("no equation numbering")?;
         let mut m = SymBand::zeros(n, band);
         let mut k = SymBand::zeros(n, band);
         for &(a, b, section) in &all {
@@ -349,6 +340,80 @@ impl BridgeSpec {
             track: TrackLine { spans },
         })
     }
+}
+
+/// Equation numbers of the nodes visited in `order` (each node once) and their count; a tied DOF is
+/// numbered at the first node carrying it (`at_first`) or at its master.
+fn number(nodes: &[Node], order: &[usize], at_first: bool) -> Result<(Equations, usize), String> {
+    let mut seen = vec![false; nodes.len()];
+    for &i in order {
+        if std::mem::replace(&mut seen[i], true) {
+            return Err(format!("equation numbering visits node {i} twice"));
+        }
+    }
+    if let Some(i) = seen.iter().position(|&s| !s) {
+        return Err(format!("equation numbering misses node {i}"));
+    }
+    let mut eq = vec![[None; 6]; nodes.len()];
+    let mut n = 0;
+    for &i in order {
+        for c in 0..6 {
+            let owner = match nodes[i].dof[c] {
+                Dof::Free => i,
+                Dof::Tied(master) if at_first => master,
+                Dof::Tied(_) | Dof::Fixed => continue,
+            };
+            if eq[owner][c].is_none() {
+                eq[owner][c] = Some(n);
+                n += 1;
+            }
+            eq[i][c] = eq[owner][c];
+        }
+    }
+    for (i, node) in nodes.iter().enumerate() {
+        for c in 0..6 {
+            if let Dof::Tied(master) = node.dof[c] {
+                eq[i][c] = eq[master][c];
+            }
+        }
+    }
+    Ok((eq, n))
+}
+
+/// Half-bandwidth of the matrices: the largest difference of two equations of one element.
+fn half_bandwidth(eq: &Equations, elements: &[(usize, usize, &Section)]) -> usize {
+    let mut band = 0;
+    for &(a, b, _) in elements {
+        let d = || eq[a].iter().chain(eq[b].iter()).flatten();
+        if let (Some(lo), Some(hi)) = (d().min(), d().max()) {
+            band = band.max(hi - lo);
+        }
+    }
+    band
+}
+
+/// A node order for a narrow band: the pier under the joint after span s is threaded base → top
+/// into the deck nodes before the span's last bearing (the node k below the pier top follows the
+/// k-th deck node before the bearing; deeper nodes, if any, go first), then come the span's end
+/// overhang, its last bearing and the pier top; span s+1 follows from its start overhang and first
+/// bearing. The bearings and the pier top share v, w, θx, numbered at the last bearing, so the
+/// elements around a joint reach over about four nodes instead of over the whole pier.
+/// `tail` is the number of deck nodes after the last bearing (the overhang node, or none).
+fn threaded_order(span_nodes: &[Vec<usize>], piers: &[Vec<usize>], tail: usize) -> Vec<usize> {
+    let mut order = Vec::new();
+    for (s, ids) in span_nodes.iter().enumerate() {
+        let last_bearing = ids.len().saturating_sub(1 + tail);
+        let pier = piers.get(s).map_or(&[][..], Vec::as_slice);
+        order.extend(pier.iter().skip(last_bearing + 1).rev());
+        for (j, &d) in ids.iter().take(last_bearing).enumerate() {
+            order.push(d);
+            order.extend(pier.get(last_bearing - j));
+        }
+        order.extend(ids.iter().skip(last_bearing + 1));
+        order.extend(ids.get(last_bearing));
+        order.extend(pier.first());
+    }
+    order
 }
 
 /// Bearing DOFs: u (pinned end only), v, w, θx tied to `support` (None = rigid ground); θy, θz free.
