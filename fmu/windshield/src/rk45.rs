@@ -248,7 +248,7 @@ impl Rk45 {
             yt[i] = y[i] + h * A21 * k1[i];
         }
         ode.rhs(t + C2 * h, yt, k2);
-        let k2 = &k2[..n];
+        let k2 = &mut k2[..n];
         for i in 0..n {
             yt[i] = y[i] + h * (A31 * k1[i] + A32 * k2[i]);
         }
@@ -276,11 +276,18 @@ impl Rk45 {
         let k7 = &k7[..n];
         self.stats.evaluations += 6;
         let (atol, rtol) = (self.tol.atol, self.tol.rtol);
-        let mut err = 0.0;
+        // The scaled squares component by component (a vectorised loop), into k2 (no longer read:
+        // accept does not use it and the next trial step rewrites it), then summed in Dopri5's
+        // order.
+        let squares = k2;
         for i in 0..n {
             let e = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
             let sk = atol + rtol * y[i].abs().max(yt[i].abs());
-            err += (e / sk).powi(2);
+            squares[i] = (e / sk).powi(2);
+        }
+        let mut err = 0.0;
+        for q in squares.iter() {
+            err += q;
         }
         (err / n.max(1) as f64).sqrt()
     }
