@@ -128,6 +128,16 @@ fn non_finite(t: f64, car: usize, kind: &str, dof: usize, value: f64) -> UnitErr
     ))
 }
 
+/// Nonzero if a value is NaN or infinite (its exponent field all ones, so that exponent + 1 carries
+/// into the sign bit); an OR over the values, without branches.
+fn non_finite_bit(values: &[f64]) -> u64 {
+    const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
+    values
+        .iter()
+        .fold(0, |m, v| m | ((v.to_bits() & EXPONENT) + (1 << 52)))
+        & (1 << 63)
+}
+
 /// Material rates of the track under each wheelset (vy, vz, wx): the bridge's velocity at the load point.
 fn material_rates(inputs: &Inputs) -> Vec<[f64; 3]> {
     inputs.track.iter().map(|t| [t[3], t[4], t[5]]).collect()
@@ -381,6 +391,19 @@ impl Model {
     /// The first NaN or infinite displacement, velocity or acceleration, as an error naming the car
     /// and the degree of freedom.
     pub fn check_state(&self) -> UnitResult<()> {
+        let reduced = self.state.iter().fold(0, |m, s| {
+            m | non_finite_bit(s.u.as_slice())
+                | non_finite_bit(s.v.as_slice())
+                | non_finite_bit(s.a.as_slice())
+        });
+        let full = self
+            .full
+            .iter()
+            .flatten()
+            .fold(0, |m, x| m | non_finite_bit(x.as_slice()));
+        if reduced | full == 0 {
+            return Ok(());
+        }
         let kinds = ["displacement", "velocity", "acceleration"];
         let reduced = self
             .state
@@ -424,6 +447,11 @@ impl Model {
     }
 
     fn check_inputs(&self, inputs: &Inputs) -> UnitResult<()> {
+        let track = inputs.track.iter().fold(0, |m, row| m | non_finite_bit(row));
+        let gangway = inputs.gangway.iter().fold(0, |m, row| m | non_finite_bit(row));
+        if track | gangway == 0 {
+            return Ok(());
+        }
         for (k, row) in inputs.track.iter().enumerate() {
             for (c, v) in row.iter().enumerate() {
                 if !v.is_finite() {
@@ -650,5 +678,41 @@ impl Model {
     /// Number of free DOFs integrated.
     pub fn n_dof(&self) -> usize {
         NF * self.core.cars.len()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The finiteness test flags exactly the NaN and infinite values, in any position of a slice.
+    #[test]
+    fn the_non_finite_bit_flags_nan_and_infinity_only() {
+        let finite = [
+            0.0,
+            -0.0,
+            1.0,
+            -2.5e300,
+            f64::MAX,
+            f64::MIN,
+            f64::MIN_POSITIVE,
+            5e-324,
+            -5e-324,
+        ];
+        assert_eq!(non_finite_bit(&finite), 0);
+        assert_eq!(non_finite_bit(&[]), 0);
+        for bad in [
+            f64::NAN,
+            -f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::from_bits(0x7ff0_0000_0000_0001),
+        ] {
+            for i in 0..=finite.len() {
+                let mut x = finite.to_vec();
+                x.insert(i, bad);
+                assert_ne!(non_finite_bit(&x), 0, "{bad} at {i}");
+            }
+        }
     }
 }
