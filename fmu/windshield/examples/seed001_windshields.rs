@@ -2,7 +2,8 @@
 //! positions 1…15, 13 020 steps of 1 ms, base motion changing every step (smooth car-end motion, as
 //! the train gives: the rk45 restarts each step), Fy, Fz and mp[6].w, mp[10].w read after every step
 //! through the `Unit` calls the master's glue makes.
-//! usage: seed001_windshields [units (15)] [steps (13020)] [rk45|exact]
+//! usage: seed001_windshields [units (15)] [steps (13020)] [rk45|exact] [rtol (1e-6)] [trace file]
+//! (the trace file gets unit 1's Fy and mp[6].w, mp[10].w after every step, for comparisons)
 #![allow(clippy::unwrap_used)]
 
 use fmi2_export::{Environment, NoLog, Unit};
@@ -13,6 +14,10 @@ fn main() {
     let units: usize = std::env::args().nth(1).map_or(15, |s| s.parse().unwrap());
     let steps: usize = std::env::args().nth(2).map_or(13_020, |s| s.parse().unwrap());
     let integrator = std::env::args().nth(3).unwrap_or_else(|| "rk45".into());
+    let rtol: Option<f64> = std::env::args().nth(4).map(|s| s.parse().unwrap());
+    let mut trace = std::env::args()
+        .nth(5)
+        .map(|f| std::io::BufWriter::new(std::fs::File::create(f).unwrap()));
     let h = 1e-3;
     let t0 = std::time::Instant::now();
     let mut ws: Vec<Windshield> = (0..units)
@@ -20,6 +25,9 @@ fn main() {
             let mut w = Windshield::default();
             w.params.position = (j % 15 + 1) as i32;
             w.params.integrator = integrator.clone();
+            if let Some(rtol) = rtol {
+                w.params.rtol = rtol;
+            }
             w.initialize(&Environment::default(), &NoLog).unwrap();
             w
         })
@@ -40,7 +48,15 @@ fn main() {
             }
             w.do_step(t, h, &NoLog).unwrap();
             acc += w.get_real(vr::FY).unwrap().abs() + w.get_real(vr::FZ).unwrap().abs();
-            acc += w.get_real(vr::MP_W + 6).unwrap().abs() + w.get_real(vr::MP_W + 10).unwrap().abs();
+            let (m6, m10) = (
+                w.get_real(vr::MP_W + 6).unwrap(),
+                w.get_real(vr::MP_W + 10).unwrap(),
+            );
+            acc += m6.abs() + m10.abs();
+            if let (0, Some(f)) = (j, trace.as_mut()) {
+                use std::io::Write;
+                writeln!(f, "{:e} {:e} {:e}", w.get_real(vr::FY).unwrap(), m6, m10).unwrap();
+            }
         }
     }
     let m = ws[0].model().unwrap();
