@@ -414,18 +414,19 @@ impl SyntheticLoad {
         let mut eta = [0.0; LANES];
         for row in self.buffer[start..].chunks_exact_mut(self.channels) {
             self.noise.sample(&mut eta);
-            // Written in place (was a push per value): v = mean + c_0·η_0 + c_1·η_1 + … in that order.
-            let channels = row
-                .iter_mut()
-                .zip(&self.mean)
-                .zip(self.coef.chunks_exact(PROCESSES));
-            for (ch, ((out, &mean), c)) in channels.enumerate() {
-                let x = &eta[(ch / per_side) * PROCESSES..][..PROCESSES];
-                let mut v = mean;
-                for r in 0..PROCESSES {
-                    v += c[r] * x[r];
+            // Written in place (was a push per value): v = mean + c_0·η_0 + c_1·η_1 + … in that order,
+            // side by side (no division of the channel index per value).
+            for (side, x) in eta.chunks_exact(PROCESSES).enumerate() {
+                let channels = side * per_side..(side + 1) * per_side;
+                let (out, mean) = (&mut row[channels.clone()], &self.mean[channels.clone()]);
+                let coef = &self.coef[channels.start * PROCESSES..channels.end * PROCESSES];
+                for ((out, &mean), c) in out.iter_mut().zip(mean).zip(coef.chunks_exact(PROCESSES)) {
+                    let mut v = mean;
+                    for r in 0..PROCESSES {
+                        v += c[r] * x[r];
+                    }
+                    *out = v;
                 }
-                *out = v;
             }
         }
     }
