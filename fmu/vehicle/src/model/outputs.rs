@@ -75,8 +75,8 @@ impl Model {
         }
         let g = self.core.data.general.clone();
         let t = self.time + tau;
+        let core = Arc::clone(&self.core);
         for (i, &(q, qd, qdd)) in kin.iter().enumerate().take(n_cars) {
-            let core = self.core.clone();
             let car = &core.cars[i];
             let km = &core.kinds[car.kind];
             let st = &self.state[i];
