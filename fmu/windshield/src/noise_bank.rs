@@ -134,16 +134,18 @@ impl NoiseBank {
             s3[l] = s3[l].rotate_left(45);
             bits[l] = result >> 11;
         }
-        let [hp, lp] = &self.sections;
+        // Coefficients in locals: the compiler reloaded them from `self` in every iteration.
+        let [[h0, h1, h2, h3, h4], [l0, l1, l2, l3, l4]] = self.sections;
+        let scale = self.scale;
         let [[hx1, hx2, hy1, hy2], [lx1, lx2, ly1, ly2]] = &mut self.state;
         for l in 0..LANES {
             // Uniform on [−√3, √3): zero mean, unit variance.
             let x = ((1.0 / (1u64 << 53) as f64) * exact_f64(bits[l]) - 0.5) * (2.0 * 3f64.sqrt());
-            let y = hp[0] * x + hp[1] * hx1[l] + hp[2] * hx2[l] - hp[3] * hy1[l] - hp[4] * hy2[l];
+            let y = h0 * x + h1 * hx1[l] + h2 * hx2[l] - h3 * hy1[l] - h4 * hy2[l];
             (hx2[l], hx1[l], hy2[l], hy1[l]) = (hx1[l], x, hy1[l], y);
-            let z = lp[0] * y + lp[1] * lx1[l] + lp[2] * lx2[l] - lp[3] * ly1[l] - lp[4] * ly2[l];
+            let z = l0 * y + l1 * lx1[l] + l2 * lx2[l] - l3 * ly1[l] - l4 * ly2[l];
             (lx2[l], lx1[l], ly2[l], ly1[l]) = (lx1[l], y, ly1[l], z);
-            out[l] = self.scale * z;
+            out[l] = scale * z;
         }
     }
 }
