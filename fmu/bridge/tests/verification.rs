@@ -134,7 +134,9 @@ fn default_deck_mass_gives_5_1_hz() {
             .find(|&i| {
                 let phi: Vec<f64> = modes.shapes.column(i).iter().copied().collect();
                 let total: f64 = (0..3).map(|c| share(&fe, &phi, c, p)).sum();
-                share(&fe, &phi, 1, p) > 0.9 * total
+                // A deck mode (most of the unit modal mass in the deck), mostly vertical; the pier-sway
+                // modes' deck shares are round-off, whose ratios mean nothing.
+                total > 0.5 && share(&fe, &phi, 1, p) > 0.9 * total
             })
             .map(|i| modes.frequency_hz(i))
             .unwrap()
