@@ -9,10 +9,6 @@
 //! Dirichlet–Neumann iteration: one scalar interface force per connection, which Aitken's relaxation
 //! makes converge in a few sweeps even where the plain iteration diverges.
 
-use std::sync::Arc;
-
-use rayon::prelude::*;
-
 use super::quasi_newton::QuasiNewton;
 use super::{Algorithm, Coupled, OnFault, RunError, StepStats};
 
@@ -109,10 +105,6 @@ pub struct Iterative {
     members: Vec<usize>,
     /// The units stepped once after the group, in order.
     after: Vec<usize>,
-    /// Threads to step the units after the group on (0 or 1: sequentially).
-    threads: usize,
-    /// The pool, when the units after the group step in parallel (none of them feeds another).
-    pool: Option<Arc<rayon::ThreadPool>>,
     /// For each unit, the range of its iterated connections in `iterated` (sorted by unit order).
     guess: Vec<f64>,
     first_guess: Vec<f64>,
@@ -139,13 +131,6 @@ impl Iterative {
     /// (the relaxation factor still makes the first update of a run).
     pub fn with_quasi_newton(mut self, reuse: usize) -> Iterative {
         self.quasi_newton = Some(QuasiNewton::new(reuse));
-        self
-    }
-
-    /// The same coupling with the units after the group stepped on `threads` threads when none of
-    /// them feeds another (their inputs are then all known before any steps; 0 or 1: sequentially).
-    pub fn with_threads(mut self, threads: usize) -> Iterative {
-        self.threads = threads;
         self
     }
 
@@ -209,55 +194,15 @@ impl Iterative {
         Ok(())
     }
 
-    /// Steps the units outside the group once, in order, with the newest values (on the pool, when
-    /// there is one: none of them feeds another, so all inputs are gathered first).
+    /// Steps the units outside the group once, in order, with the newest values.
     fn step_after(&mut self, coupled: &mut Coupled, t: f64, h: f64) -> Result<(), RunError> {
-        let Some(pool) = &self.pool else {
-            for &u in &self.after {
-                coupled.gather(u);
-                coupled.slots[u]
-                    .advance(t, h, true)
-                    .map_err(|e| RunError::unit(t, e))?;
-            }
-            return Ok(());
-        };
-        let mut after = vec![false; coupled.slots.len()];
         for &u in &self.after {
             coupled.gather(u);
-            after[u] = true;
+            coupled.slots[u]
+                .advance(t, h, true)
+                .map_err(|e| RunError::unit(t, e))?;
         }
-        pool.install(|| {
-            coupled
-                .slots
-                .par_iter_mut()
-                .zip(after)
-                .filter(|(_, a)| *a)
-                .try_for_each(|(slot, _)| slot.advance(t, h, true).map_err(|e| RunError::unit(t, e)))
-        })
-    }
-
-    /// The pool for the units after the group: with `threads` > 1, two or more of them, and no
-    /// connection from one of them to another.
-    fn after_pool(&self, coupled: &Coupled) -> Result<Option<Arc<rayon::ThreadPool>>, RunError> {
-        let threads = self.threads.min(self.after.len());
-        let chained = self
-            .after
-            .iter()
-            .any(|&u| (0..coupled.incoming(u)).any(|k| self.after.contains(&coupled.incoming_from(u, k))));
-        if threads < 2 || chained {
-            if threads >= 2 {
-                log::info!(
-                    "the units after the coupled group feed each other: they step in order on one thread"
-                );
-            }
-            return Ok(None);
-        }
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .thread_name(|i| format!("railcosim-after-{i}"))
-            .build()
-            .map_err(|e| RunError::Settings(format!("cannot start {threads} stepping threads: {e}")))?;
-        Ok(Some(Arc::new(pool)))
+        Ok(())
     }
 
     /// A diverging step: [`RunError::Diverged`], or (continue) one explicit sweep from the first
@@ -376,7 +321,6 @@ impl Algorithm for Iterative {
                     .collect()
             })
             .collect();
-        self.pool = self.after_pool(coupled)?;
         Ok(())
     }
 

@@ -245,8 +245,7 @@ fn iterative(
         order,
         group,
     })
-    .with_predictor(args.predictor.into())
-    .with_threads(args.threads);
+    .with_predictor(args.predictor.into());
     match args.quasi_newton {
         Some(reuse) => it.with_quasi_newton(reuse),
         None => it,
