@@ -296,19 +296,23 @@ impl Coupled {
     /// Copies the newest values of the connected outputs into unit `u`'s input buffer.
     pub fn gather(&mut self, u: usize) {
         for k in 0..self.slots[u].incoming.len() {
-            let i = self.slots[u].incoming[k];
-            let value = i.arrive(self.slots[i.from_unit].observed.get(i.base, i.from_slot));
-            self.slots[u].inputs.set(i.base, i.to_slot, value);
+            self.gather_one(u, k);
         }
     }
 
     /// As [`Coupled::gather`] for the connections `ks` into unit `u` only.
     pub fn gather_some(&mut self, u: usize, ks: &[usize]) {
         for &k in ks {
-            let i = self.slots[u].incoming[k];
-            let value = i.arrive(self.slots[i.from_unit].observed.get(i.base, i.from_slot));
-            self.slots[u].inputs.set(i.base, i.to_slot, value);
+            self.gather_one(u, k);
         }
+    }
+
+    /// The newest value at the source of the `k`-th connection into unit `u`, into its input buffer.
+    #[inline]
+    fn gather_one(&mut self, u: usize, k: usize) {
+        let i = self.slots[u].incoming[k];
+        let value = i.arrive(self.slots[i.from_unit].observed.get(i.base, i.from_slot));
+        self.slots[u].inputs.set(i.base, i.to_slot, value);
     }
 
     /// The number of connections feeding unit `u`.
