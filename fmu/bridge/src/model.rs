@@ -3,6 +3,7 @@
 //! F(t) collects the moving wheelset loads (element shape functions, track eccentricity) and the
 //! deck wind (steady + buffeting).
 
+mod memo;
 mod modal;
 mod outputs;
 mod parameters;

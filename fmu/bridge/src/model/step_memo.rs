@@ -2,9 +2,11 @@
 //! iteration: every sweep restores the same state at the same time, and only the moving loads change.
 
 use std::sync::atomic::{AtomicU64, Ordering};
-use std::sync::{Arc, Mutex};
+use std::sync::Arc;
 
-use serde::{Deserialize, Deserializer, Serialize, Serializer};
+use serde::{Deserialize, Serialize};
+
+use super::memo::LastValue;
 
 /// Identifies one integrated state: a fresh number for every state the model reaches, kept by the
 /// FMU-state snapshots that copy it; 0 (unknown, never memoised) for a deserialised state. Not part
@@ -23,16 +25,27 @@ type Key = (u64, u64, u64);
 
 /// The last step's F_wind(t) + M(a0u + a2v + a3a) + C(a1u + a4v + a5a), shared by a model and its
 /// FMU-state snapshots, with the source of fresh [`StateTag`]s. Not serialised, not compared.
-#[derive(Debug, Default)]
+#[derive(Debug, Default, PartialEq, Serialize, Deserialize)]
 pub(super) struct StepMemo {
-    last: Mutex<Option<(Key, Arc<Vec<f64>>)>>,
-    tags: AtomicU64,
+    last: LastValue<Key, Vec<f64>>,
+    #[serde(skip)]
+    tags: Tags,
+}
+
+/// The counter behind [`StepMemo::fresh_tag`] (not compared).
+#[derive(Debug, Default)]
+struct Tags(AtomicU64);
+
+impl PartialEq for Tags {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
 }
 
 impl StepMemo {
     /// A tag no other state of this model has had.
     pub(super) fn fresh_tag(&self) -> StateTag {
-        StateTag(self.tags.fetch_add(1, Ordering::Relaxed) + 1)
+        StateTag(self.tags.0.fetch_add(1, Ordering::Relaxed) + 1)
     }
 
     /// The load-free right-hand side of the step of length `h` to `t` from the state `tag`: from the
@@ -47,37 +60,7 @@ impl StepMemo {
         if tag.0 == 0 {
             return Arc::new(make());
         }
-        let key = (tag.0, h.to_bits(), t.to_bits());
-        let Ok(mut last) = self.last.lock() else {
-            return Arc::new(make());
-        };
-        if let Some((k, v)) = last.as_ref() {
-            if *k == key {
-                return Arc::clone(v);
-            }
-        }
-        let v = Arc::new(make());
-        *last = Some((key, Arc::clone(&v)));
-        v
-    }
-}
-
-impl PartialEq for StepMemo {
-    fn eq(&self, _: &Self) -> bool {
-        true
-    }
-}
-
-impl Serialize for StepMemo {
-    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        serializer.serialize_unit()
-    }
-}
-
-impl<'de> Deserialize<'de> for StepMemo {
-    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
-        <()>::deserialize(deserializer)?;
-        Ok(Self::default())
+        self.last.get((tag.0, h.to_bits(), t.to_bits()), make)
     }
 }
 

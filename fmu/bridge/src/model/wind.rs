@@ -1,12 +1,13 @@
 //! The deck's wind loads: steady loads per length and quasi-steady buffeting (seed eq. 6), the
 //! Gauss points that distribute them onto the deck elements, and a memo of the last time's loads.
 
-use std::sync::{Arc, Mutex};
+use std::sync::Arc;
 
 use dynamics::beam::point_weights;
 use dynamics::wind::WindField;
-use serde::{Deserialize, Deserializer, Serialize, Serializer};
+use serde::{Deserialize, Serialize};
 
+use super::memo::LastValue;
 use super::Parameters;
 use crate::structure::{Location, TrackLine};
 
@@ -134,45 +135,14 @@ pub(super) struct WindAt {
 }
 
 /// The last time's wind loads, shared by a model and its FMU-state snapshots: the loads are a
-/// function of t alone, and the iterations of one macro step all evaluate the same t. Not part of
-/// the serialised state or of equality.
-#[derive(Debug, Default)]
-pub(super) struct WindMemo(Mutex<Option<(u64, Arc<WindAt>)>>);
+/// function of t alone, and the iterations of one macro step all evaluate the same t.
+#[derive(Debug, Default, PartialEq, Serialize, Deserialize)]
+pub(super) struct WindMemo(LastValue<u64, WindAt>);
 
 impl WindMemo {
     /// The loads at `t`, from the memo if `t` was the last time asked, else from `make`.
     pub(super) fn get(&self, t: f64, make: impl FnOnce() -> WindAt) -> Arc<WindAt> {
-        let key = t.to_bits();
-        let Ok(mut memo) = self.0.lock() else {
-            return Arc::new(make());
-        };
-        if let Some((k, w)) = memo.as_ref() {
-            if *k == key {
-                return Arc::clone(w);
-            }
-        }
-        let w = Arc::new(make());
-        *memo = Some((key, Arc::clone(&w)));
-        w
-    }
-}
-
-impl PartialEq for WindMemo {
-    fn eq(&self, _: &Self) -> bool {
-        true
-    }
-}
-
-impl Serialize for WindMemo {
-    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        serializer.serialize_unit()
-    }
-}
-
-impl<'de> Deserialize<'de> for WindMemo {
-    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
-        <()>::deserialize(deserializer)?;
-        Ok(Self::default())
+        self.0.get(t.to_bits(), make)
     }
 }
 
