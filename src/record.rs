@@ -5,6 +5,7 @@ use std::io::Write;
 
 use crate::algorithm::{Coupled, Observer, RunError, StepStats};
 use crate::fmi2::{BaseType, Causality};
+use crate::report::table::{split_header, ResultTable, Series};
 use crate::system::Resolved;
 
 /// Whether `name` matches `pattern`: `*` matches any run of characters, `?` any one character.
@@ -50,6 +51,8 @@ pub struct Recorder<W: Write> {
     line: String,
     rows: u64,
     iterations: bool,
+    /// The rows written, column by column (time first), when kept for a report.
+    kept: Option<Vec<Vec<f64>>>,
 }
 
 impl<W: Write> Recorder<W> {
@@ -66,7 +69,36 @@ impl<W: Write> Recorder<W> {
             line: String::new(),
             rows: 0,
             iterations: false,
+            kept: None,
         }
+    }
+
+    /// Also keep every written row in memory, for [`Recorder::take_table`] (the report then need not
+    /// parse the file back: the CSV's shortest round-trip numbers read back to the same values).
+    pub fn keep_table(mut self, on: bool) -> Recorder<W> {
+        self.kept = on.then(Vec::new);
+        self
+    }
+
+    /// The rows written so far as the table [`ResultTable::read`] would give for the file (None
+    /// unless kept with [`Recorder::keep_table`]); the kept rows are handed over.
+    pub fn take_table(&mut self) -> Option<ResultTable> {
+        let mut columns = self.kept.take()?.into_iter();
+        let time = columns.next().unwrap_or_default();
+        let mut names: Vec<&str> = Vec::new();
+        if self.iterations {
+            names.push("iterations");
+        }
+        names.extend(self.header.iter().map(String::as_str));
+        let series = names
+            .into_iter()
+            .zip(columns)
+            .map(|(h, values)| {
+                let (name, unit) = split_header(h);
+                Series { name, unit, values }
+            })
+            .collect();
+        Some(ResultTable { time, series })
     }
 
     /// Flush after every row (default) or let the writer buffer (rows are still written whole).
@@ -173,6 +205,18 @@ impl<W: Write> Observer for Recorder<W> {
         for c in &self.columns {
             self.line.push(',');
             push_number(&mut self.line, coupled.value(c.unit, c.base, c.slot));
+        }
+        if let Some(kept) = &mut self.kept {
+            let width = 1 + usize::from(self.iterations) + self.columns.len();
+            kept.resize_with(width, Vec::new);
+            let iterations = self.iterations.then_some(f64::from(stats.iterations));
+            let values = self.columns.iter().map(|c| coupled.value(c.unit, c.base, c.slot));
+            for (column, x) in kept
+                .iter_mut()
+                .zip(std::iter::once(t).chain(iterations).chain(values))
+            {
+                column.push(x);
+            }
         }
         self.line.push('\n');
         // One write per row: a buffered writer never splits a row across an interruption point that

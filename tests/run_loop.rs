@@ -367,3 +367,64 @@ fn a_non_finite_coupled_value_is_a_divergence_not_convergence() {
         Ok(_) => panic!("a run with an infinite coupled value must not succeed"),
     }
 }
+
+/// The rows a recorder keeps in memory for the report are the table its CSV reads back as, exactly:
+/// VanDerPol's states (many different magnitudes), a Feedthrough's Real, Integer and Boolean values
+/// (and Enumeration) values at extreme magnitudes and −0, the iterations column, every third row.
+#[test]
+fn a_recorders_kept_table_equals_its_csv_read_back() {
+    use railcosim::record::Recorder;
+    use railcosim::report::table::ResultTable;
+    let system = System::builder("kept")
+        .component("vdp", &reference::build("VanDerPol"))
+        .component("f", &feedthrough())
+        .parameter("f.Float64_continuous_input", -0.0)
+        .parameter("f.Float64_discrete_input", 3.25e20)
+        .parameter("f.Int32_input", -7)
+        .parameter("f.Boolean_input", true)
+        .build()
+        .unwrap();
+    let resolved = system.resolve().unwrap();
+    let dir = common::scratch("kept_table");
+    let path = dir.join("kept.csv");
+    let file = std::fs::File::create(&path).unwrap();
+    let mut recorder = Recorder::new(
+        std::io::BufWriter::new(file),
+        vec!["vdp.x*".into(), "f.*_output".into()],
+        3,
+    )
+    .with_iterations(true)
+    .keep_table(true);
+    let mut algorithm = Jacobi::default();
+    let summary = run(
+        &resolved,
+        &mut algorithm,
+        &settings(0.0, 2.0, 0.01, OnFault::Stop),
+        &mut recorder,
+        &mut |_, _| {},
+    )
+    .unwrap();
+    assert_eq!(summary.steps, 200);
+    let kept = recorder.take_table().unwrap();
+    assert!(
+        recorder.take_table().is_none(),
+        "the kept rows are handed over once"
+    );
+    drop(recorder);
+    let read = ResultTable::read(&path).unwrap();
+    // Rows 0, 3, …, 198 and the last (200): 68 rows; iterations, x0, x1 and the five outputs.
+    assert_eq!(read.time.len(), 68);
+    assert_eq!(read.series.len(), 8);
+    assert!(read
+        .get("f.Float64_discrete_output")
+        .unwrap()
+        .values
+        .iter()
+        .all(|&v| v == 3.25e20));
+    assert_eq!(kept, read);
+    let zero = &kept.get("f.Float64_continuous_output").unwrap().values;
+    assert!(
+        zero.iter().all(|v| v.to_bits() == (-0.0f64).to_bits()),
+        "−0 survives both ways"
+    );
+}

@@ -56,8 +56,14 @@ pub fn export(
     }
 }
 
-fn read_table(csv: &Path) -> Result<ResultTable, String> {
-    ResultTable::read(csv).map_err(|e| e.to_string())
+/// The run's recorded rows: those it kept in memory, else its CSV read back.
+fn table_of(outcome: &Outcome) -> Result<std::borrow::Cow<'_, ResultTable>, String> {
+    match &outcome.table {
+        Some(table) => Ok(std::borrow::Cow::Borrowed(table)),
+        None => ResultTable::read(&outcome.csv)
+            .map(std::borrow::Cow::Owned)
+            .map_err(|e| e.to_string()),
+    }
 }
 
 /// Writes the report the run asks for into its folder and says where it is; a train–bridge
@@ -66,7 +72,7 @@ pub fn write_report(outcome: &Outcome, quiet: bool) -> Result<Option<TrainBridge
     let (Some(kind), Some(dir)) = (outcome.report.as_deref(), outcome.dir.as_deref()) else {
         return Ok(None);
     };
-    let table = read_table(&outcome.csv)?;
+    let table = table_of(outcome)?;
     let mut summary = None;
     match kind {
         "train-bridge" => {
@@ -118,9 +124,9 @@ pub fn compare_main_job(outcomes: &[Outcome]) -> Result<(), String> {
     let plots = railcosim::report::train_bridge::compare(
         dir,
         with,
-        &read_table(&barrier.csv)?,
+        &*table_of(barrier)?,
         without,
-        &read_table(&open.csv)?,
+        &*table_of(open)?,
     )?;
     for name in ["summary.md", "comparison.md"] {
         let md = dir.join(name);

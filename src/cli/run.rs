@@ -36,6 +36,8 @@ pub struct Outcome {
     pub info: railcosim::report::train_bridge::RunInfo,
     /// The train–bridge report's summary, where the run wrote one.
     pub summary: Option<railcosim::report::train_bridge::TrainBridgeSummary>,
+    /// The rows written to `csv`, kept in memory for the report (None: read the file).
+    pub table: Option<railcosim::report::table::ResultTable>,
 }
 
 /// `railcosim run`.
@@ -337,7 +339,8 @@ pub fn run_one(target: &str, args: &RunArgs) -> Result<Outcome, String> {
     let file =
         std::fs::File::create(&output).map_err(|e| format!("{}: cannot create: {e}", output.display()))?;
     let mut recorder = Recorder::new(std::io::BufWriter::new(file), patterns, args.every)
-        .with_iterations(args.record_iterations);
+        .with_iterations(args.record_iterations)
+        .keep_table(report.is_some());
     let began = Instant::now();
     let bar = progress_bar(&system.name);
     let mut shown = false;
@@ -377,6 +380,7 @@ pub fn run_one(target: &str, args: &RunArgs) -> Result<Outcome, String> {
     bar.finish_and_clear();
     let wall_s = began.elapsed().as_secs_f64();
     let rows = recorder.rows();
+    let table = recorder.take_table();
     let mut out = recorder.into_inner();
     let _ = out.flush();
     drop(out);
@@ -442,6 +446,7 @@ pub fn run_one(target: &str, args: &RunArgs) -> Result<Outcome, String> {
             algorithm: algorithm.name().to_string(),
         },
         summary: None,
+        table,
     };
     let summary = super::export::write_report(&outcome, quiet)?;
     Ok(Outcome { summary, ..outcome })

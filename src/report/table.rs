@@ -33,7 +33,7 @@ pub struct TableError {
 }
 
 /// Split `name [unit]` into its parts.
-fn split_header(h: &str) -> (String, Option<String>) {
+pub(crate) fn split_header(h: &str) -> (String, Option<String>) {
     match (h.rfind(" ["), h.ends_with(']')) {
         (Some(i), true) => (h[..i].to_string(), Some(h[i + 2..h.len() - 1].to_string())),
         _ => (h.to_string(), None),

@@ -297,12 +297,14 @@ pub fn write_ssp(system: &System, path: &Path, units: Option<&[Fmu]>) -> Result<
     let mut zip = zip::ZipWriter::new(file);
     let options =
         zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
+    // The units are zip archives already: deflating them again costs time and saves nothing.
+    let stored = options.compression_method(zip::CompressionMethod::Stored);
     zip.start_file("SystemStructure.ssd", options)
         .map_err(zip_io)
         .map_err(io("cannot write"))?;
     zip.write_all(ssd.as_bytes()).map_err(io("cannot write"))?;
     for (name, bytes) in &files {
-        zip.start_file(name.as_str(), options)
+        zip.start_file(name.as_str(), stored)
             .map_err(zip_io)
             .map_err(io("cannot write"))?;
         zip.write_all(bytes).map_err(io("cannot write"))?;

@@ -23,6 +23,7 @@ use crate::external;
 use crate::structure::{FeModel, Location};
 use crate::variables::{MAX_MODAL_DOF, MAX_SPANS};
 use modal::{Modal, TrackValues};
+use outputs::PlacementMemo;
 pub use outputs::{Inputs, Outputs};
 pub use parameters::Parameters;
 use step_memo::{StateTag, StepMemo};
@@ -47,6 +48,8 @@ struct Core {
     wind_memo: WindMemo,
     /// The last full-FE step's load-free right-hand side, and the states' tags.
     step_memo: StepMemo,
+    /// The loads' elements and weights at the last positions.
+    placement_memo: PlacementMemo,
     /// Where each span's midspan lies on the track (None if the span has no nodes).
     midspans: Vec<Option<Location>>,
     /// M and K without the band's zeros, for the full-FE step's products (same results, less work).
@@ -185,6 +188,7 @@ impl Model {
             gauss,
             wind_memo: WindMemo::default(),
             step_memo: StepMemo::default(),
+            placement_memo: PlacementMemo::default(),
             midspans,
         };
         let mut model = Model {

@@ -2,11 +2,12 @@
 //! functions, track eccentricity, deck wind) and the outputs, track motion at each load and deck
 //! motion at each midspan.
 
-use dynamics::beam::point_weights;
+use dynamics::beam::{point_weights, PointWeights};
 use serde::{Deserialize, Serialize};
 
 use std::sync::Arc;
 
+use super::memo::LastValue;
 use super::modal::Modal;
 use super::wind::{GaussPoint, WindAt};
 use super::Model;
@@ -62,7 +63,41 @@ fn interpolate(dofs: &[Option<usize>; 10], weights: &[f64; 10], x: &[f64; 10]) -
         .sum()
 }
 
+/// Where a load acts: its element, the element's 10 equation numbers and the shape-function weights.
+#[derive(Clone, Debug)]
+pub(super) struct Placed {
+    loc: Location,
+    dofs: [Option<usize>; 10],
+    w: PointWeights,
+}
+
+impl Placed {
+    fn at(track: &TrackLine, x: f64) -> Option<Self> {
+        let loc = track.locate(x)?;
+        Some(Self {
+            loc,
+            dofs: track.element_dofs(&loc),
+            w: point_weights(loc.xi, loc.length),
+        })
+    }
+}
+
+/// Every load's placement for the last positions asked (bits of each x), shared by a model and its
+/// FMU-state snapshots: the sweeps of a macro step set the same positions.
+#[derive(Debug, Default, PartialEq, Serialize, Deserialize)]
+pub(super) struct PlacementMemo(LastValue<Vec<u64>, Vec<Option<Placed>>>);
+
 impl Model {
+    /// The placement of every load at the positions of `inputs`.
+    fn placements(&self, inputs: &Inputs) -> Arc<Vec<Option<Placed>>> {
+        let track = &self.core.fe.track;
+        let key = inputs.x.iter().map(|x| x.to_bits()).collect();
+        self.core
+            .placement_memo
+            .0
+            .get(key, || inputs.x.iter().map(|&x| Placed::at(track, x)).collect())
+    }
+
     /// The load vector F(t) over all DOFs: the moving loads, then the wind.
     pub(super) fn load_vector(&self, t: f64, inputs: &Inputs) -> Vec<f64> {
         let mut f = vec![0.0; self.core.fe.n_dof()];
@@ -98,18 +133,18 @@ impl Model {
     /// Add the wheelset loads, moved from the track to the centroid, to `f`.
     pub(super) fn add_moving_loads(&self, inputs: &Inputs, f: &mut [f64]) {
         let core = &self.core;
-        let track = &core.fe.track;
-        for k in 0..MAX_LOADS {
+        let placed = self.placements(inputs);
+        for (k, at) in placed.iter().enumerate() {
             let (fy, fz, mx) = (inputs.fy[k], inputs.fz[k], inputs.mx[k]);
             if fy == 0.0 && fz == 0.0 && mx == 0.0 {
                 continue;
             }
-            let Some(loc) = track.locate(inputs.x[k]) else {
+            let Some(at) = at else {
                 continue;
             };
             // Force at the track (y_t, z_t) moved to the centroid: M_x,c = M_x + y_t·F_z − z_t·F_y.
             let mxc = mx + core.track_y * fz - core.track_z * fy;
-            distribute(f, track, &loc, fy, fz, mxc);
+            distribute(f, at, fy, fz, mxc);
         }
     }
 
@@ -159,8 +194,9 @@ impl Model {
         out.slope.resize(MAX_LOADS, [0.0; 2]);
         out.a.resize(MAX_LOADS, [0.0; 3]);
         out.mid.resize(MAX_SPANS, [0.0; 4]);
-        for k in 0..MAX_LOADS {
-            self.load_outputs(inputs, k, out);
+        let placed = self.placements(inputs);
+        for (k, at) in placed.iter().enumerate() {
+            self.outputs_at(at.as_ref(), k, out);
         }
         for s in 0..MAX_SPANS {
             out.mid[s] = [0.0; 4];
@@ -190,18 +226,21 @@ impl Model {
     /// The outputs at load k alone (what a new position `load[k].x` changes); `out` must be sized
     /// by [`Model::outputs`].
     pub fn load_outputs(&self, inputs: &Inputs, k: usize, out: &mut Outputs) {
+        let placed = self.placements(inputs);
+        self.outputs_at(placed.get(k).and_then(Option::as_ref), k, out);
+    }
+
+    /// The outputs of load k placed at `at` (zero off the deck).
+    fn outputs_at(&self, at: Option<&Placed>, k: usize, out: &mut Outputs) {
         let core = &self.core;
-        let track = &core.fe.track;
-        let Some(loc) = track.locate(inputs.x[k]) else {
+        let Some(Placed { loc, dofs, w }) = at else {
             out.d[k] = [0.0; 3];
             out.v[k] = [0.0; 3];
             out.slope[k] = [0.0; 2];
             out.a[k] = [0.0; 3];
             return;
         };
-        let dofs = track.element_dofs(&loc);
-        let w = point_weights(loc.xi, loc.length);
-        let (u, v) = self.element_values(&loc, &dofs);
+        let (u, v) = self.element_values(loc, dofs);
         let (yt, zt) = (core.track_y, core.track_z);
         // Track point = centroid motion + θx × (0, y_t, z_t): dy = v − z_t·θx, dz = w + y_t·θx.
         let (dv, dw, rx) = (
@@ -220,7 +259,7 @@ impl Model {
             interpolate(&dofs, &w.v_slope, &u),
             interpolate(&dofs, &w.w_slope, &u),
         ];
-        let a = self.element_accelerations(&loc, &dofs);
+        let a = self.element_accelerations(loc, dofs);
         let (av, aw, ar) = (
             interpolate(&dofs, &w.v, &a),
             interpolate(&dofs, &w.w, &a),
@@ -253,9 +292,8 @@ fn add_wind(gauss: &[GaussPoint], loads: &[[f64; 3]], f: &mut [f64]) {
 
 /// Add a point load (F_y, F_z, M_x at the centroid) at `loc` to the nodal load vector with the
 /// element's shape functions (Hermitian for v, w; linear for θx): f = Nᵀ·F (virtual work).
-fn distribute(f: &mut [f64], track: &TrackLine, loc: &Location, fy: f64, fz: f64, mx: f64) {
-    let dofs = track.element_dofs(loc);
-    let w = point_weights(loc.xi, loc.length);
+fn distribute(f: &mut [f64], at: &Placed, fy: f64, fz: f64, mx: f64) {
+    let Placed { dofs, w, .. } = at;
     for (i, d) in dofs.iter().enumerate() {
         if let Some(d) = d {
             f[*d] += w.v[i] * fy + w.w[i] * fz + w.rx[i] * mx;
