@@ -36,11 +36,13 @@ pub use crate::types::*;
 
 mod limits;
 mod logger;
+mod positions;
 mod state;
 mod values;
 
 use limits::Limits;
 use logger::Logger;
+use positions::Positions;
 pub use state::*;
 pub use values::*;
 
@@ -161,6 +163,10 @@ struct Instance<U> {
     glue: GlueState,
     unit: U,
     strings: Vec<CString>,
+    /// The last `fmi2GetReal` array's positions.
+    get_positions: Positions,
+    /// The last `fmi2SetReal` array's positions.
+    set_positions: Positions,
 }
 
 impl<U: Unit> Instance<U> {
@@ -457,6 +463,8 @@ unsafe fn instantiate<U: Unit>(
         glue: GlueState::fresh(),
         unit,
         strings: Vec::new(),
+        get_positions: Positions::default(),
+        set_positions: Positions::default(),
     });
     Ok(Box::into_raw(inst).cast())
 }

@@ -801,6 +801,44 @@ fn bad_value_references_and_types() {
     fmu.expect_error(&["unknown Integer value reference 3"]);
 }
 
+/// A repeated array of value references reuses its looked-up positions but answers exactly as a fresh
+/// lookup: the same references in another order, an unknown reference in an array of the same length,
+/// and a bad value in a repeated array.
+#[test]
+fn repeated_value_reference_arrays_answer_as_fresh_ones() {
+    let fmu = Fmu::new();
+    fmu.init(0.0, None);
+    fmu.clear_log();
+    let get = |vrs: [u32; 2]| {
+        let mut out = [f64::NAN; 2];
+        let s = unsafe { fmi2_get_real::<Toy>(fmu.c, vrs.as_ptr(), 2, out.as_mut_ptr()) };
+        (s, out)
+    };
+    let set = |vrs: [u32; 2], vals: [f64; 2]| unsafe {
+        fmi2_set_real::<Toy>(fmu.c, vrs.as_ptr(), 2, vals.as_ptr())
+    };
+    assert_eq!(set([vr::F, vr::K], [2.0, 9.0]), fmi2OK);
+    assert_eq!(set([vr::F, vr::K], [3.0, 8.0]), fmi2OK);
+    assert_eq!(set([vr::K, vr::F], [7.0, 4.0]), fmi2OK);
+    assert_eq!(get([vr::F, vr::K]), (fmi2OK, [4.0, 7.0]));
+    assert_eq!(get([vr::F, vr::K]), (fmi2OK, [4.0, 7.0]));
+    assert_eq!(get([vr::K, vr::F]), (fmi2OK, [7.0, 4.0]));
+    assert_eq!(get([vr::K, 999]).0, fmi2Error);
+    fmu.expect_error(&["fmi2GetReal", "unknown Real value reference 999"]);
+    fmu.restart();
+    assert_eq!(set([vr::F, vr::K], [1.0, 2.0]), fmi2OK);
+    assert_eq!(set([vr::F, vr::K], [5.0, -1.0]), fmi2Error);
+    fmu.expect_error(&["'k'", "outside"]);
+    assert_eq!(fmu.get_real(vr::F), 1.0, "the array with a bad value changed nothing");
+    fmu.restart();
+    assert_eq!(set([vr::F, vr::K], [1.0, 2.0]), fmi2OK);
+    assert_eq!(set([vr::F, 999], [1.0, 2.0]), fmi2Error);
+    fmu.expect_error(&["fmi2SetReal", "999"]);
+    fmu.restart();
+    assert_eq!(set([vr::F, vr::K], [6.0, 3.0]), fmi2OK);
+    assert_eq!(get([vr::F, vr::K]), (fmi2OK, [6.0, 3.0]));
+}
+
 #[test]
 fn non_finite_and_out_of_range_inputs() {
     let fmu = Fmu::new();

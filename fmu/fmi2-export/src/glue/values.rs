@@ -64,6 +64,23 @@ pub unsafe fn fmi2_get_real<U: Unit>(
         let vrs = slice(vr, nvr, "vr")?;
         let out = slice_mut(value, nvr, "value")?;
         let checked = matches!(inst.glue.phase, Phase::StepComplete | Phase::Terminated);
+        let Instance {
+            model,
+            unit,
+            get_positions,
+            ..
+        } = &mut *inst;
+        // Every variable known: the values alone; any failure is reported by the full loop below.
+        let fetched = |(&r, slot): (&u32, &mut f64)| match unit.get_real(r) {
+            Ok(x) if !checked || x.is_finite() => {
+                *slot = x;
+                true
+            }
+            _ => false,
+        };
+        if get_positions.of(model, vrs).is_some() && vrs.iter().zip(out.iter_mut()).all(fetched) {
+            return Ok(fmi2OK);
+        }
         for (&r, slot) in vrs.iter().zip(out.iter_mut()) {
             let i = inst.model.position(VarType::Real, r)?;
             let name = |inst: &Instance<U>| inst.model.info.variables[i].name.clone();
@@ -150,8 +167,17 @@ pub unsafe fn fmi2_set_real<U: Unit>(
         let vrs = slice(vr, nvr, "vr")?;
         let values = slice(value, nvr, "value")?;
         let phase = inst.glue.phase;
+        let Instance {
+            model, set_positions, ..
+        } = &mut *inst;
+        let known = set_positions.of(model, vrs);
+        let admitted = known.is_some_and(|at| {
+            at.iter()
+                .zip(values)
+                .all(|(&i, &x)| model.limits[i].admits(phase, x))
+        });
         // Every value is checked before any is set; the messages come from the full checks.
-        for (&r, &x) in vrs.iter().zip(values) {
+        for (&r, &x) in vrs.iter().zip(values).filter(|_| !admitted) {
             let i = inst.model.position(VarType::Real, r)?;
             if !inst.model.limits[i].admits(phase, x) {
                 let v = &inst.model.info.variables[i];
