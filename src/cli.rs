@@ -108,14 +108,16 @@ pub struct RunArgs {
     /// Relaxation factor (iterative; Aitken's first factor with --aitken).
     #[arg(long, default_value_t = 1.0)]
     pub relaxation: f64,
-    /// First guess of each step's iteration (iterative); `linear` cut the seed001 iterations by 3 %
-    /// (docs/performance.md).
-    #[arg(long, value_enum, default_value_t = PredictorName::Constant)]
-    pub predictor: PredictorName,
+    /// First guess of each step's iteration (iterative) [default: the system's, else constant].
+    #[arg(long, value_enum)]
+    pub predictor: Option<PredictorName>,
     /// Interface quasi-Newton (IQN-ILS) updates instead of relaxation, reusing the secant columns of
-    /// the last STEPS macro steps (iterative; 0 = this step's only).
+    /// the last STEPS macro steps (iterative; 0 = this step's only) [default: the system's].
     #[arg(long, value_name = "STEPS")]
     pub quasi_newton: Option<usize>,
+    /// Relaxation updates even where the system asks for quasi-Newton ones (iterative).
+    #[arg(long, conflicts_with = "quasi_newton")]
+    pub no_quasi_newton: bool,
     /// Iterate with all units stepping from the same guesses instead of one after another (iterative).
     #[arg(long)]
     pub jacobi_sweeps: bool,

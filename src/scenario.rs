@@ -81,6 +81,10 @@ pub struct RunSpec {
     pub atol: Option<f64>,
     /// Most iterations per step.
     pub max_iterations: Option<u32>,
+    /// First guess of each step's iteration: `constant`, `linear` or `quadratic`.
+    pub predictor: Option<String>,
+    /// IQN-ILS updates reusing the secant columns of this many past steps (iterative).
+    pub quasi_newton: Option<u32>,
     /// Stepping order (component names).
     #[serde(default)]
     pub order: Vec<String>,
@@ -212,6 +216,8 @@ fn merge_run(base: RunSpec, over: RunSpec) -> RunSpec {
         rtol: over.rtol.or(base.rtol),
         atol: over.atol.or(base.atol),
         max_iterations: over.max_iterations.or(base.max_iterations),
+        predictor: over.predictor.or(base.predictor),
+        quasi_newton: over.quasi_newton.or(base.quasi_newton),
         order: list(base.order, over.order),
         iterate: list(base.iterate, over.iterate),
         record: list(base.record, over.record),
@@ -322,6 +328,8 @@ impl Scenario {
                 rtol: run.rtol,
                 atol: run.atol,
                 max_iterations: run.max_iterations,
+                predictor: run.predictor.clone(),
+                quasi_newton: run.quasi_newton,
                 order: run.order.clone(),
                 iterate: run.iterate.clone(),
                 record: run.record.clone(),

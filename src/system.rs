@@ -139,6 +139,10 @@ pub struct RunDefaults {
     pub atol: Option<f64>,
     /// Most iterations per macro step.
     pub max_iterations: Option<u32>,
+    /// First guess of each step's iteration: `constant`, `linear` or `quadratic` extrapolation.
+    pub predictor: Option<String>,
+    /// Interface quasi-Newton (IQN-ILS) updates reusing the secant columns of this many past steps.
+    pub quasi_newton: Option<u32>,
     /// Stepping order, component names.
     pub order: Vec<String>,
     /// The strongly coupled group (iterative): component names; empty = every component.

@@ -242,3 +242,59 @@ fn run_takes_the_iteration_predictor() {
         "{text}"
     );
 }
+
+/// A system's own `predictor` and `quasi_newton` run settings (an `.ssd` annotation, a scenario's
+/// `[run]`) drive the iteration as the command-line flags do; `--predictor constant
+/// --no-quasi-newton` overrides them; an unknown predictor in the file is refused by name.
+#[test]
+fn the_systems_predictor_and_quasi_newton_settings_drive_the_iteration() {
+    let dir = common::scratch("cli-run-settings");
+    let folder = &common::oscillator().0;
+    let write = |name: &str, predictor: &str, quasi_newton: Option<u32>| {
+        let mut system = System::builder(name)
+            .component("left", folder)
+            .component("right", folder)
+            .parameter("left.x0", 1.0)
+            .parameter("right.kc", 10.0)
+            .connect("right.F_out", "left.F_in")
+            .connect("left.x", "right.x_in")
+            .experiment(0.0, 0.1, 0.01)
+            .build()
+            .unwrap();
+        system.run.algorithm = Some("iterative".into());
+        system.run.rtol = Some(1e-3);
+        system.run.atol = Some(1e-12);
+        system.run.predictor = Some(predictor.into());
+        system.run.quasi_newton = quasi_newton;
+        let ssd = dir.join(format!("{name}.ssd"));
+        railcosim::ssp::write_ssd(&system, &ssd, None).unwrap();
+        ssd
+    };
+    let run = |ssd: &std::path::Path, extra: &[&str]| {
+        let csv = ssd.with_extension(format!("{}.csv", extra.len()));
+        let mut args = vec!["run", ssd.to_str().unwrap(), "-o", csv.to_str().unwrap()];
+        args.extend_from_slice(extra);
+        let out = railcosim(&args);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        std::fs::read_to_string(&csv).unwrap()
+    };
+    let plain = write("plain", "constant", None);
+    let own = write("own", "linear", Some(1));
+    let by_flags = run(&plain, &["--predictor", "linear", "--quasi-newton", "1"]);
+    assert_eq!(run(&own, &[]), by_flags, "the file's settings act as the flags");
+    assert_ne!(run(&plain, &[]), by_flags, "the settings change the iterates");
+    assert_eq!(
+        run(&own, &["--predictor", "constant", "--no-quasi-newton"]),
+        run(&plain, &[]),
+        "the command line overrides the file"
+    );
+    let bad = write("bad", "cubic", None);
+    let out = railcosim(&["run", bad.to_str().unwrap()]);
+    let text = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !out.status.success()
+            && text.contains("predictor \"cubic\"")
+            && text.contains("constant, linear or quadratic"),
+        "{text}"
+    );
+}

@@ -15,7 +15,7 @@ use railcosim::fmi2::{DefaultExperiment, Fmu, Value};
 use railcosim::record::Recorder;
 use railcosim::system::System;
 
-use super::{AlgorithmName, RunArgs};
+use super::{AlgorithmName, PredictorName, RunArgs};
 use crate::error_chain;
 
 /// The scenarios the main job runs, in order (the first is the one with the barrier).
@@ -219,17 +219,35 @@ fn algorithm_of(args: &RunArgs, system: &System) -> Result<Box<dyn Algorithm>, S
     Ok(match kind {
         AlgorithmName::Jacobi => Box::new(Jacobi::with_threads(args.threads)),
         AlgorithmName::GaussSeidel => Box::new(GaussSeidel { order }),
-        AlgorithmName::Iterative => Box::new(iterative(args, defaults, order, group)),
+        AlgorithmName::Iterative => Box::new(iterative(args, system, order, group)?),
     })
 }
 
 /// The iterative algorithm from the command line and the system's run settings.
 fn iterative(
     args: &RunArgs,
-    defaults: &railcosim::system::RunDefaults,
+    system: &System,
     order: Vec<usize>,
     group: Vec<usize>,
-) -> Iterative {
+) -> Result<Iterative, String> {
+    let defaults = &system.run;
+    let predictor = match (args.predictor, defaults.predictor.as_deref()) {
+        (Some(p), _) => p,
+        (None, None | Some("constant")) => PredictorName::Constant,
+        (None, Some("linear")) => PredictorName::Linear,
+        (None, Some("quadratic")) => PredictorName::Quadratic,
+        (None, Some(other)) => {
+            return Err(format!(
+                "{}: predictor \"{other}\": expected constant, linear or quadratic",
+                system.origin
+            ))
+        }
+    };
+    let quasi_newton = match (args.no_quasi_newton, args.quasi_newton) {
+        (true, _) => None,
+        (false, Some(reuse)) => Some(reuse),
+        (false, None) => defaults.quasi_newton.map(|n| n as usize),
+    };
     let it = Iterative::new(IterativeOptions {
         atol: args.atol.or(defaults.atol).unwrap_or(1e-10),
         rtol: args.tolerance.or(defaults.rtol).unwrap_or(1e-8),
@@ -247,11 +265,11 @@ fn iterative(
         order,
         group,
     })
-    .with_predictor(args.predictor.into());
-    match args.quasi_newton {
+    .with_predictor(predictor.into());
+    Ok(match quasi_newton {
         Some(reuse) => it.with_quasi_newton(reuse),
         None => it,
-    }
+    })
 }
 
 /// Runs one target; writes its results (and report, where it has one).

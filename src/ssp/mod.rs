@@ -86,18 +86,22 @@ fn run_defaults(attrs: &[(String, String)]) -> Result<RunDefaults, String> {
             })
             .unwrap_or_default()
     };
-    let max_iterations = attr(attrs, "maxIterations")
-        .map(|t| {
-            t.trim()
-                .parse::<u32>()
-                .map_err(|_| format!("maxIterations=\"{t}\" is not a whole number"))
-        })
-        .transpose()?;
+    let whole = |key: &str| -> Result<Option<u32>, String> {
+        attr(attrs, key)
+            .map(|t| {
+                t.trim()
+                    .parse::<u32>()
+                    .map_err(|_| format!("{key}=\"{t}\" is not a whole number"))
+            })
+            .transpose()
+    };
     Ok(RunDefaults {
         algorithm: attr(attrs, "algorithm").map(String::from),
         rtol: number("rtol")?,
         atol: number("atol")?,
-        max_iterations,
+        max_iterations: whole("maxIterations")?,
+        predictor: attr(attrs, "predictor").map(String::from),
+        quasi_newton: whole("quasiNewton")?,
         order: list("order", ','),
         iterate: list("iterate", ','),
         record: list("record", ' '),
@@ -120,6 +124,12 @@ fn run_element(run: &RunDefaults) -> String {
     }
     if let Some(n) = run.max_iterations {
         put("maxIterations", n.to_string());
+    }
+    if let Some(p) = &run.predictor {
+        put("predictor", p.clone());
+    }
+    if let Some(n) = run.quasi_newton {
+        put("quasiNewton", n.to_string());
     }
     if !run.order.is_empty() {
         put("order", run.order.join(","));

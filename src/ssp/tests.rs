@@ -26,6 +26,8 @@ fn round_trip_in_text() {
         rtol: Some(1e-4),
         atol: Some(1e-7),
         max_iterations: Some(30),
+        predictor: Some("linear".into()),
+        quasi_newton: Some(2),
         order: vec!["b".into(), "a".into()],
         iterate: vec!["a".into(), "b".into()],
         record: vec!["a.x".into(), "b.*".into()],
