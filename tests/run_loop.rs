@@ -376,8 +376,8 @@ fn a_recorders_kept_table_equals_its_csv_read_back() {
     use railcosim::record::Recorder;
     use railcosim::report::table::ResultTable;
     let system = System::builder("kept")
-        .component("vdp", &reference::build("VanDerPol"))
-        .component("f", &feedthrough())
+        .component("vdp", reference::build("VanDerPol"))
+        .component("f", feedthrough())
         .parameter("f.Float64_continuous_input", -0.0)
         .parameter("f.Float64_discrete_input", 3.25e20)
         .parameter("f.Int32_input", -7)

@@ -244,26 +244,26 @@ impl Model {
         let (yt, zt) = (core.track_y, core.track_z);
         // Track point = centroid motion + θx × (0, y_t, z_t): dy = v − z_t·θx, dz = w + y_t·θx.
         let (dv, dw, rx) = (
-            interpolate(&dofs, &w.v, &u),
-            interpolate(&dofs, &w.w, &u),
-            interpolate(&dofs, &w.rx, &u),
+            interpolate(dofs, &w.v, &u),
+            interpolate(dofs, &w.w, &u),
+            interpolate(dofs, &w.rx, &u),
         );
         out.d[k] = [dv - zt * rx, dw + yt * rx, rx];
         let (vv, vw, vr) = (
-            interpolate(&dofs, &w.v, &v),
-            interpolate(&dofs, &w.w, &v),
-            interpolate(&dofs, &w.rx, &v),
+            interpolate(dofs, &w.v, &v),
+            interpolate(dofs, &w.w, &v),
+            interpolate(dofs, &w.rx, &v),
         );
         out.v[k] = [vv - zt * vr, vw + yt * vr, vr];
         out.slope[k] = [
-            interpolate(&dofs, &w.v_slope, &u),
-            interpolate(&dofs, &w.w_slope, &u),
+            interpolate(dofs, &w.v_slope, &u),
+            interpolate(dofs, &w.w_slope, &u),
         ];
         let a = self.element_accelerations(loc, dofs);
         let (av, aw, ar) = (
-            interpolate(&dofs, &w.v, &a),
-            interpolate(&dofs, &w.w, &a),
-            interpolate(&dofs, &w.rx, &a),
+            interpolate(dofs, &w.v, &a),
+            interpolate(dofs, &w.w, &a),
+            interpolate(dofs, &w.rx, &a),
         );
         out.a[k] = [av - zt * ar, aw + yt * ar, ar];
     }
