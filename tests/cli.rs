@@ -131,10 +131,10 @@ fn bad_systems_give_one_clear_error_line() {
     assert!(!line.is_empty());
 }
 
-/// Two oscillators coupled by a force and a displacement (0.1 s at 0.01 s), written as `pair.ssd` in `dir`.
-fn oscillator_pair(dir: &std::path::Path) -> std::path::PathBuf {
+/// Two oscillators coupled by a force and a displacement (0.1 s at 0.01 s), named `name`.
+fn oscillator_pair_system(name: &str) -> System {
     let folder = &common::oscillator().0;
-    let system = System::builder("pair")
+    System::builder(name)
         .component("left", folder)
         .component("right", folder)
         .parameter("left.x0", 1.0)
@@ -143,9 +143,13 @@ fn oscillator_pair(dir: &std::path::Path) -> std::path::PathBuf {
         .connect("left.x", "right.x_in")
         .experiment(0.0, 0.1, 0.01)
         .build()
-        .unwrap();
+        .unwrap()
+}
+
+/// The oscillator pair written as `pair.ssd` in `dir`.
+fn oscillator_pair(dir: &std::path::Path) -> std::path::PathBuf {
     let ssd = dir.join("pair.ssd");
-    railcosim::ssp::write_ssd(&system, &ssd, None).unwrap();
+    railcosim::ssp::write_ssd(&oscillator_pair_system("pair"), &ssd, None).unwrap();
     ssd
 }
 
@@ -249,18 +253,8 @@ fn run_takes_the_iteration_predictor() {
 #[test]
 fn the_systems_predictor_and_quasi_newton_settings_drive_the_iteration() {
     let dir = common::scratch("cli-run-settings");
-    let folder = &common::oscillator().0;
     let write = |name: &str, predictor: &str, quasi_newton: Option<u32>| {
-        let mut system = System::builder(name)
-            .component("left", folder)
-            .component("right", folder)
-            .parameter("left.x0", 1.0)
-            .parameter("right.kc", 10.0)
-            .connect("right.F_out", "left.F_in")
-            .connect("left.x", "right.x_in")
-            .experiment(0.0, 0.1, 0.01)
-            .build()
-            .unwrap();
+        let mut system = oscillator_pair_system(name);
         system.run.algorithm = Some("iterative".into());
         system.run.rtol = Some(1e-3);
         system.run.atol = Some(1e-12);
