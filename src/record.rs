@@ -92,9 +92,9 @@ impl<W: Write> Recorder<W> {
         names.extend(self.header.iter().map(String::as_str));
         let series = names
             .into_iter()
-            .zip(columns)
-            .map(|(h, values)| {
+            .map(|h| {
                 let (name, unit) = split_header(h);
+                let values = columns.next().unwrap_or_default();
                 Series { name, unit, values }
             })
             .collect();
