@@ -829,7 +829,11 @@ fn repeated_value_reference_arrays_answer_as_fresh_ones() {
     assert_eq!(set([vr::F, vr::K], [1.0, 2.0]), fmi2OK);
     assert_eq!(set([vr::F, vr::K], [5.0, -1.0]), fmi2Error);
     fmu.expect_error(&["'k'", "outside"]);
-    assert_eq!(fmu.get_real(vr::F), 1.0, "the array with a bad value changed nothing");
+    assert_eq!(
+        fmu.get_real(vr::F),
+        1.0,
+        "the array with a bad value changed nothing"
+    );
     fmu.restart();
     assert_eq!(set([vr::F, vr::K], [1.0, 2.0]), fmi2OK);
     assert_eq!(set([vr::F, 999], [1.0, 2.0]), fmi2Error);
