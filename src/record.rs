@@ -183,6 +183,10 @@ impl<W: Write> Observer for Recorder<W> {
         line.push('\n');
         self.out.write_all(line.as_bytes())?;
         self.out.flush()?;
+        if let Some(kept) = &mut self.kept {
+            // time, iterations (if recorded), then one per column.
+            kept.resize_with(1 + usize::from(self.iterations) + self.columns.len(), Vec::new);
+        }
         Ok(())
     }
 
@@ -202,21 +206,22 @@ impl<W: Write> Observer for Recorder<W> {
         if self.iterations {
             self.line.push_str(&format!(",{}", stats.iterations));
         }
-        for c in &self.columns {
-            self.line.push(',');
-            push_number(&mut self.line, coupled.value(c.unit, c.base, c.slot));
-        }
-        if let Some(kept) = &mut self.kept {
-            let width = 1 + usize::from(self.iterations) + self.columns.len();
-            kept.resize_with(width, Vec::new);
-            let iterations = self.iterations.then_some(f64::from(stats.iterations));
-            let values = self.columns.iter().map(|c| coupled.value(c.unit, c.base, c.slot));
-            for (column, x) in kept
-                .iter_mut()
-                .zip(std::iter::once(t).chain(iterations).chain(values))
-            {
+        // The kept columns in the same order: time, iterations, the values.
+        let mut kept = self.kept.as_mut().map(|k| k.iter_mut());
+        let mut keep = |x: f64| {
+            if let Some(column) = kept.as_mut().and_then(Iterator::next) {
                 column.push(x);
             }
+        };
+        keep(t);
+        if self.iterations {
+            keep(f64::from(stats.iterations));
+        }
+        for c in &self.columns {
+            let x = coupled.value(c.unit, c.base, c.slot);
+            self.line.push(',');
+            push_number(&mut self.line, x);
+            keep(x);
         }
         self.line.push('\n');
         // One write per row: a buffered writer never splits a row across an interruption point that

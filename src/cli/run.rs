@@ -231,17 +231,16 @@ fn iterative(
     group: Vec<usize>,
 ) -> Result<Iterative, String> {
     let defaults = &system.run;
+    // The system's name for it reads as the command line's (`--predictor`).
     let predictor = match (args.predictor, defaults.predictor.as_deref()) {
         (Some(p), _) => p,
-        (None, None | Some("constant")) => PredictorName::Constant,
-        (None, Some("linear")) => PredictorName::Linear,
-        (None, Some("quadratic")) => PredictorName::Quadratic,
-        (None, Some(other)) => {
-            return Err(format!(
-                "{}: predictor \"{other}\": expected constant, linear or quadratic",
+        (None, None) => PredictorName::Constant,
+        (None, Some(name)) => clap::ValueEnum::from_str(name, false).map_err(|_| {
+            format!(
+                "{}: predictor \"{name}\": expected constant, linear or quadratic",
                 system.origin
-            ))
-        }
+            )
+        })?,
     };
     let quasi_newton = match (args.no_quasi_newton, args.quasi_newton) {
         (true, _) => None,
