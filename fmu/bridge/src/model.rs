@@ -13,7 +13,8 @@ mod wind;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use dynamics::banded::{BandCholesky, SparseSym};
+use dynamics::banded::SparseSym;
+use dynamics::envelope::EnvelopeCholesky;
 use dynamics::newmark::Newmark;
 use dynamics::wind::WindField;
 use fmi2_export::{Environment, UnitError, UnitResult};
@@ -37,7 +38,7 @@ struct Core {
     alpha: f64,
     beta: f64,
     modal: Option<Modal>,
-    k_factor: Option<BandCholesky>,
+    k_factor: Option<EnvelopeCholesky>,
     wind: Option<DeckWind>,
     track_y: f64,
     track_z: f64,
@@ -72,7 +73,7 @@ pub struct Model {
     state: State,
     time: f64,
     /// Factorised effective matrices per internal step length (bits of h).
-    cache: Vec<(u64, Arc<BandCholesky>)>,
+    cache: Vec<(u64, Arc<EnvelopeCholesky>)>,
     /// Modal only: the physical motion at the track nodes for the current state (empty for full FE).
     track: TrackValues,
     /// Internal steps taken.
@@ -339,7 +340,7 @@ impl Model {
         Ok(())
     }
 
-    fn effective_factor(&mut self, nm: &Newmark) -> UnitResult<Arc<BandCholesky>> {
+    fn effective_factor(&mut self, nm: &Newmark) -> UnitResult<Arc<EnvelopeCholesky>> {
         let key = nm.h.to_bits();
         if let Some((_, f)) = self.cache.iter().find(|(k, _)| *k == key) {
             return Ok(Arc::clone(f));
@@ -416,7 +417,7 @@ impl Model {
         Ok(())
     }
 
-    fn full_step(&mut self, nm: &Newmark, fact: &BandCholesky, t: f64, inputs: &Inputs) {
+    fn full_step(&mut self, nm: &Newmark, fact: &EnvelopeCholesky, t: f64, inputs: &Inputs) {
         let core = Arc::clone(&self.core);
         let free = core
             .step_memo

@@ -1,7 +1,9 @@
-//! Symmetric banded matrices (lower band stored row by row) with an in-place Cholesky factorisation
-//! A = L·Lᵀ and the matching solves; the work per solve is O(n·b) for half-bandwidth b.
+//! Symmetric banded matrices (lower band stored row by row), their products and their Cholesky
+//! factorisation A = L·Lᵀ (stored by envelope, [`crate::envelope`]).
 
 use serde::{Deserialize, Serialize};
+
+use crate::envelope::EnvelopeCholesky;
 
 /// A symmetric n×n matrix with A[i][j] = 0 for |i − j| > b; row i stores columns i−b … i.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -116,70 +118,20 @@ impl SymBand {
         }
     }
 
-    /// The Cholesky factor L (A = L·Lᵀ), stored in the same band layout.
-    pub fn cholesky(&self) -> Result<BandCholesky, NotPositiveDefinite> {
-        let (n, b) = (self.n, self.b);
-        let mut l = self.clone();
-        for i in 0..n {
-            let j0 = i.saturating_sub(b);
-            for j in j0..=i {
-                let k0 = j0.max(j.saturating_sub(b));
-                let mut s = l.data[l.idx(i, j)];
-                let (ri, rj) = (l.idx(i, k0), l.idx(j, k0));
-                for k in 0..(j - k0) {
-                    s -= l.data[ri + k] * l.data[rj + k];
-                }
-                if i == j {
-                    if !(s > 0.0 && s.is_finite()) {
-                        return Err(NotPositiveDefinite { row: i, pivot: s });
-                    }
-                    let d = l.idx(i, i);
-                    l.data[d] = s.sqrt();
-                } else {
-                    let d = l.data[l.idx(j, j)];
-                    let k = l.idx(i, j);
-                    l.data[k] = s / d;
-                }
-            }
-        }
-        Ok(BandCholesky { l })
+    /// The Cholesky factor L (A = L·Lᵀ), stored by the envelope of A.
+    pub fn cholesky(&self) -> Result<EnvelopeCholesky, NotPositiveDefinite> {
+        EnvelopeCholesky::factor(self)
+    }
+
+    /// Row i's stored part: the first column j0 = max(0, i − b) and the entries j0 … i.
+    pub fn lower_row(&self, i: usize) -> (usize, &[f64]) {
+        let j0 = i.saturating_sub(self.b);
+        (j0, &self.data[self.idx(i, j0)..=self.idx(i, i)])
     }
 
     /// The dense copy (for eigen-solutions and tests).
     pub fn to_dense(&self) -> nalgebra::DMatrix<f64> {
         nalgebra::DMatrix::from_fn(self.n, self.n, |i, j| self.get(i, j))
-    }
-}
-
-/// A Cholesky factor L of a symmetric positive definite banded matrix.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct BandCholesky {
-    l: SymBand,
-}
-
-impl BandCholesky {
-    /// Solve A·x = f in place (x overwrites f): L·y = f, then Lᵀ·x = y.
-    pub fn solve_in_place(&self, f: &mut [f64]) {
-        let l = &self.l;
-        let (n, b) = (l.n, l.b);
-        for i in 0..n {
-            let j0 = i.saturating_sub(b);
-            let row = &l.data[l.idx(i, j0)..=l.idx(i, i)];
-            let mut s = f[i];
-            for (r, y) in row[..row.len() - 1].iter().zip(&f[j0..i]) {
-                s -= r * y;
-            }
-            f[i] = s / row[row.len() - 1];
-        }
-        for i in (0..n).rev() {
-            let j0 = i.saturating_sub(b);
-            let row = &l.data[l.idx(i, j0)..=l.idx(i, i)];
-            let xi = f[i] / row[row.len() - 1];
-            f[i] = xi;
-            for (r, y) in row[..row.len() - 1].iter().zip(&mut f[j0..i]) {
-                *y -= r * xi;
-            }
-        }
     }
 }
 

@@ -4,6 +4,7 @@ pub mod banded;
 pub mod beam;
 pub mod dopri;
 pub mod eigen;
+pub mod envelope;
 pub mod harwell_boeing;
 pub mod irregularity;
 pub mod matrix_market;
