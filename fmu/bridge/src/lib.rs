@@ -69,6 +69,57 @@ impl Bridge {
         }
     }
 
+    /// An array variable: value reference = base + k (k = 1 … count), the bases 100 apart
+    /// (variables.rs); field = base/100.
+    fn array_real(&self, vr: ValueReference) -> Option<f64> {
+        let (field, k) = ((vr / 100) as usize, (vr % 100) as usize);
+        let i = k.checked_sub(1)?;
+        const MID: usize = (vr::MID / 100) as usize;
+        if (MID..MID + 4).contains(&field) {
+            return (k <= MAX_SPANS).then(|| self.outputs.mid.get(i).map_or(0.0, |m| m[field - MID]));
+        }
+        if k > MAX_LOADS {
+            return None;
+        }
+        let inputs = &self.inputs;
+        const X: usize = (vr::LOAD_X / 100) as usize;
+        const DY: usize = (vr::LOAD_DY / 100) as usize;
+        const AY: usize = (vr::LOAD_AY / 100) as usize;
+        let input = |a: &[f64]| a.get(i).copied();
+        match field {
+            f if f == X => input(&inputs.x),
+            f if f == X + 1 => input(&inputs.fy),
+            f if f == X + 2 => input(&inputs.fz),
+            f if f == X + 3 => input(&inputs.mx),
+            f if (DY..DY + 8).contains(&f) || (AY..AY + 3).contains(&f) => Some(self.load_output(i, field)),
+            _ => None,
+        }
+    }
+
+    /// Output `field` (variables.rs numbering) of load i; a load moved since the last step is
+    /// evaluated at its new position.
+    fn load_output(&self, i: usize, field: usize) -> f64 {
+        const DY: usize = (vr::LOAD_DY / 100) as usize;
+        const AY: usize = (vr::LOAD_AY / 100) as usize;
+        let evaluated;
+        let o = match &self.model {
+            Some(m) if self.moved >> i & 1 == 1 => {
+                let mut out = self.outputs.clone();
+                m.load_outputs(&self.inputs, i, &mut out);
+                evaluated = out;
+                &evaluated
+            }
+            _ => &self.outputs,
+        };
+        let at = |a: &[[f64; 3]], c: usize| a.get(i).map_or(0.0, |x| x[c]);
+        match field - DY {
+            c @ 0..=2 => at(&o.d, c),
+            c @ 3..=5 => at(&o.v, c - 3),
+            c @ 6..=7 => o.slope.get(i).map_or(0.0, |x| x[c - 6]),
+            _ => at(&o.a, field - AY),
+        }
+    }
+
     fn input_field(&mut self, vr: ValueReference) -> Option<&mut f64> {
         let i = &mut self.inputs;
         if let Some(k) = indexed(vr, vr::LOAD_X, MAX_LOADS) {
@@ -127,45 +178,12 @@ impl Unit for Bridge {
     }
 
     fn get_real(&self, vr: ValueReference) -> UnitResult<f64> {
-        if let Some(v) = self.params.real(vr) {
-            return Ok(v);
-        }
-        // Arrays: value reference = base + k (k = 1 … count), the bases 100 apart (variables.rs).
-        let (base, k) = (vr - vr % 100, (vr % 100) as usize);
-        let loads = (1..=MAX_LOADS).contains(&k);
-        let evaluated;
-        let o = match &self.model {
-            Some(m) if loads && self.moved >> (k - 1) & 1 == 1 => {
-                let mut out = self.outputs.clone();
-                m.load_outputs(&self.inputs, k - 1, &mut out);
-                evaluated = out;
-                &evaluated
-            }
-            _ => &self.outputs,
+        let value = if vr >= vr::LOAD_X {
+            self.array_real(vr)
+        } else {
+            self.params.real(vr)
         };
-        let i = &self.inputs;
-        let at3 = |a: &Vec<[f64; 3]>, c: u32| a.get(k - 1).map_or(0.0, |x| x[c as usize]);
-        let value = match base {
-            vr::LOAD_X if loads => i.x[k - 1],
-            vr::LOAD_FY if loads => i.fy[k - 1],
-            vr::LOAD_FZ if loads => i.fz[k - 1],
-            vr::LOAD_MX if loads => i.mx[k - 1],
-            b if loads && (vr::LOAD_DY..vr::LOAD_DY + 300).contains(&b) => at3(&o.d, (b - vr::LOAD_DY) / 100),
-            b if loads && (vr::LOAD_DY + 300..vr::LOAD_DY + 600).contains(&b) => {
-                at3(&o.v, (b - vr::LOAD_DY - 300) / 100)
-            }
-            b if loads && (vr::LOAD_DY + 600..vr::LOAD_DY + 800).contains(&b) => o
-                .slope
-                .get(k - 1)
-                .map_or(0.0, |x| x[((b - vr::LOAD_DY - 600) / 100) as usize]),
-            b if loads && (vr::LOAD_AY..vr::LOAD_AY + 300).contains(&b) => at3(&o.a, (b - vr::LOAD_AY) / 100),
-            b if (1..=MAX_SPANS).contains(&k) && (vr::MID..vr::MID + 400).contains(&b) => o
-                .mid
-                .get(k - 1)
-                .map_or(0.0, |m| m[((b - vr::MID) / 100) as usize]),
-            _ => return Err(no_variable("Real", vr)),
-        };
-        Ok(value)
+        value.ok_or_else(|| no_variable("Real", vr))
     }
 
     fn set_real(&mut self, vr: ValueReference, value: f64) -> UnitResult<()> {
