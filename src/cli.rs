@@ -138,7 +138,7 @@ pub struct RunArgs {
     /// iterated; the others step once per macro step after them [default: the system's, else all].
     #[arg(long, value_delimiter = ',')]
     pub iterate: Vec<String>,
-    /// Threads for jacobi (0: sequential).
+    /// Threads for jacobi, and for iterative's units outside the iterated group (0: sequential).
     #[arg(long, default_value_t = 0)]
     pub threads: usize,
     /// Results file (CSV) [default: <out-dir>/<name>.csv for scenarios, else <system name>.csv].

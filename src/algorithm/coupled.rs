@@ -171,6 +171,14 @@ impl Incoming {
     }
 }
 
+/// A connection resolved once for direct reads of its source and writes of its input buffer
+/// ([`Coupled::route`]): what [`Coupled::incoming_value`] and [`Coupled::set_incoming`] look up per call.
+#[derive(Debug, Clone, Copy)]
+pub struct Route {
+    to_unit: usize,
+    incoming: Incoming,
+}
+
 /// One instantiated component: its instance, the variables read after each step (connection sources
 /// and recorded variables) and the inputs written before each step.
 #[derive(Debug)]
@@ -191,6 +199,13 @@ impl Slot {
         self.inputs.write(&mut self.instance)?;
         self.instance.do_step(t, h, no_rollback)?;
         self.observed.read(&mut self.instance)
+    }
+
+    /// Writes the inputs and steps, without reading the observed variables ([`Slot::read_observed`]
+    /// completes [`Slot::advance`]).
+    pub fn write_and_step(&mut self, t: f64, h: f64, no_rollback: bool) -> Result<(), Fmi2Error> {
+        self.inputs.write(&mut self.instance)?;
+        self.instance.do_step(t, h, no_rollback)
     }
 
     /// Reads the observed variables now (e.g. after a step the unit discarded).
@@ -336,6 +351,32 @@ impl Coupled {
     pub fn set_incoming(&mut self, u: usize, k: usize, value: f64) {
         let i = self.slots[u].incoming[k];
         self.slots[u].inputs.set(i.base, i.to_slot, value);
+    }
+
+    /// The `k`-th connection into unit `u`, resolved for [`Coupled::route_values`] and
+    /// [`Coupled::set_routes`].
+    pub fn route(&self, u: usize, k: usize) -> Route {
+        Route {
+            to_unit: u,
+            incoming: self.slots[u].incoming[k],
+        }
+    }
+
+    /// Replaces `out` by [`Coupled::incoming_value`] of every route, in order.
+    pub fn route_values(&self, routes: &[Route], out: &mut Vec<f64>) {
+        out.clear();
+        out.extend(routes.iter().map(|r| {
+            let i = &r.incoming;
+            i.arrive(self.slots[i.from_unit].observed.get(i.base, i.from_slot))
+        }));
+    }
+
+    /// [`Coupled::set_incoming`] of every route to the value at the same position.
+    pub fn set_routes(&mut self, routes: &[Route], values: &[f64]) {
+        for (r, &value) in routes.iter().zip(values) {
+            let i = &r.incoming;
+            self.slots[r.to_unit].inputs.set(i.base, i.to_slot, value);
+        }
     }
 
     /// Setup, parameters, initialization with a few sweeps of exchanging values along the connections

@@ -9,8 +9,11 @@
 //! Dirichlet–Neumann iteration: one scalar interface force per connection, which Aitken's relaxation
 //! makes converge in a few sweeps even where the plain iteration diverges.
 
+use std::ops::Range;
+
+use super::after::After;
 use super::quasi_newton::QuasiNewton;
-use super::{Algorithm, Coupled, OnFault, RunError, StepStats};
+use super::{Algorithm, Coupled, OnFault, Route, RunError, StepStats};
 
 /// What to do when a step does not converge within the iteration limit.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -99,13 +102,19 @@ pub struct Iterative {
     history: Vec<Vec<f64>>,
     /// The iterated connections: (destination unit, index of the connection into it).
     iterated: Vec<(usize, usize)>,
+    /// The iterated connections, resolved.
+    routes: Vec<Route>,
+    /// Per member (in sweep order), the range of its iterated connections in `iterated`.
+    spans: Vec<Range<usize>>,
     /// Per unit, its connections that are not iterated (gathered before each of its steps).
     plain: Vec<Vec<usize>>,
     /// The iterated units, in sweep order.
     members: Vec<usize>,
-    /// The units stepped once after the group, in order.
-    after: Vec<usize>,
-    /// For each unit, the range of its iterated connections in `iterated` (sorted by unit order).
+    /// The units stepped once after the group, in order (set up in `prepare`).
+    after: After,
+    /// Threads to step the units after the group on ([`Iterative::with_threads`]).
+    threads: usize,
+    /// The guesses of the iterated values, in `iterated` order.
     guess: Vec<f64>,
     first_guess: Vec<f64>,
     residual: Vec<f64>,
@@ -131,6 +140,14 @@ impl Iterative {
     /// (the relaxation factor still makes the first update of a run).
     pub fn with_quasi_newton(mut self, reuse: usize) -> Iterative {
         self.quasi_newton = Some(QuasiNewton::new(reuse));
+        self
+    }
+
+    /// The same coupling stepping the units outside the group on up to `threads` threads (0 or 1:
+    /// in order on the caller's), where that gives the same values as in order: a unit that takes an
+    /// input from an earlier one of them still steps after it (module `after`).
+    pub fn with_threads(mut self, threads: usize) -> Iterative {
+        self.threads = threads;
         self
     }
 
@@ -175,18 +192,12 @@ impl Iterative {
                 coupled.gather(u);
             }
         }
-        let mut next = 0;
-        for &u in &self.members {
+        for (&u, span) in self.members.iter().zip(&self.spans) {
             if o.gauss_seidel {
                 coupled.gather_some(u, &self.plain[u]);
             }
-            while let Some(&(v, k)) = self.iterated.get(next) {
-                if v != u {
-                    break;
-                }
-                coupled.set_incoming(u, k, self.guess[next]);
-                next += 1;
-            }
+            let span = span.clone();
+            coupled.set_routes(&self.routes[span.clone()], &self.guess[span]);
             coupled.slots[u]
                 .advance(t, h, false)
                 .map_err(|e| RunError::unit(t, e))?;
@@ -194,15 +205,9 @@ impl Iterative {
         Ok(())
     }
 
-    /// Steps the units outside the group once, in order, with the newest values.
+    /// Steps the units outside the group once, with the newest values, as in order.
     fn step_after(&mut self, coupled: &mut Coupled, t: f64, h: f64) -> Result<(), RunError> {
-        for &u in &self.after {
-            coupled.gather(u);
-            coupled.slots[u]
-                .advance(t, h, true)
-                .map_err(|e| RunError::unit(t, e))?;
-        }
-        Ok(())
+        self.after.step(coupled, t, h)
     }
 
     /// A diverging step: [`RunError::Diverged`], or (continue) one explicit sweep from the first
@@ -295,13 +300,14 @@ impl Algorithm for Iterative {
             .copied()
             .filter(|&u| in_group(u))
             .collect();
-        self.after = self
+        let after = self
             .options
             .order
             .iter()
             .copied()
             .filter(|&u| !in_group(u))
             .collect();
+        self.after = After::new(coupled, after, self.threads)?;
         let position = |u: usize| self.members.iter().position(|&x| x == u).unwrap_or(0);
         self.iterated.clear();
         for &u in &self.members {
@@ -313,6 +319,16 @@ impl Algorithm for Iterative {
                 }
             }
         }
+        self.routes = self.iterated.iter().map(|&(u, k)| coupled.route(u, k)).collect();
+        self.spans = self
+            .members
+            .iter()
+            .map(|&u| {
+                let start = self.iterated.iter().position(|&(v, _)| v == u).unwrap_or(0);
+                let len = self.iterated.iter().filter(|&&(v, _)| v == u).count();
+                start..start + len
+            })
+            .collect();
         let iterated: std::collections::HashSet<(usize, usize)> = self.iterated.iter().copied().collect();
         self.plain = (0..n)
             .map(|u| {
@@ -336,9 +352,7 @@ impl Algorithm for Iterative {
             coupled.slots[u].save().map_err(fail)?;
         }
         // The values at t (what Jacobi would use); the first guess extrapolates them by the predictor.
-        self.first_guess.clear();
-        self.first_guess
-            .extend(self.iterated.iter().map(|&(u, k)| coupled.incoming_value(u, k)));
+        coupled.route_values(&self.routes, &mut self.first_guess);
         self.predict();
         if let Some(qn) = &mut self.quasi_newton {
             qn.start_step();
@@ -357,14 +371,12 @@ impl Algorithm for Iterative {
             self.sweep(coupled, t, h)?;
             std::mem::swap(&mut self.residual, &mut self.previous_residual);
             self.residual.clear();
-            self.x_tilde.clear();
+            coupled.route_values(&self.routes, &mut self.x_tilde);
             residual = 0.0;
             let mut change: f64 = 0.0;
-            for (i, &(u, k)) in self.iterated.iter().enumerate() {
-                let new = coupled.incoming_value(u, k);
-                let r = new - self.guess[i];
+            for (&new, &g) in self.x_tilde.iter().zip(&self.guess) {
+                let r = new - g;
                 self.residual.push(r);
-                self.x_tilde.push(new);
                 let scaled = r.abs() / (atol + rtol * new.abs());
                 // A NaN change (∞ − ∞, ∞/∞) is no convergence: f64::max would drop it.
                 residual = if scaled.is_nan() {

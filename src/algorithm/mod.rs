@@ -2,13 +2,14 @@
 //! coupling with rollback; and the run loop ([`run`]) that advances a system over communication
 //! points `start + n·h`.
 
+mod after;
 mod coupled;
 mod gauss_seidel;
 mod iterative;
 mod jacobi;
 mod quasi_newton;
 
-pub use coupled::{Coupled, Ports, Slot};
+pub use coupled::{Coupled, Ports, Route, Slot};
 pub use gauss_seidel::GaussSeidel;
 pub use iterative::{Iterative, IterativeOptions, NonConvergence, Predictor};
 pub use jacobi::Jacobi;

@@ -7,6 +7,12 @@
 //! The residuals are weighted by 1/(atol + rtol·|x|), the scale of the convergence test, so values
 //! in different units count alike. Dependent columns (the newest kept first) are dropped in the QR
 //! factorisation (modified Gram–Schmidt).
+//!
+//! The columns are taken newest first, so a new column changes the whole factorisation; but a new
+//! macro step only drops the oldest step's columns from the end of the sequence, and Gram–Schmidt
+//! treats each column from the ones before it alone: the step's first update reuses the factorisation
+//! of the last one (exactly: the same operations on the same numbers). Buffers are kept between
+//! updates.
 
 /// Relative size below which a column counts as dependent on the ones before it.
 const DEPENDENT: f64 = 1e-10;
@@ -21,10 +27,113 @@ pub struct QuasiNewton {
     w: Vec<Vec<f64>>,
     /// Columns of the previous steps, newest step first.
     old: Vec<(Vec<Vec<f64>>, Vec<Vec<f64>>)>,
-    /// The previous iterate's weighted residual and x̃.
-    previous: Option<(Vec<f64>, Vec<f64>)>,
+    /// The previous iterate's weighted residual and x̃, if this step had one.
+    previous_r: Vec<f64>,
+    previous_x: Vec<f64>,
+    has_previous: bool,
     /// The weights of this step.
     weights: Vec<f64>,
+    /// This iterate's weighted residual.
+    rw: Vec<f64>,
+    /// The QR factorisation of the columns seen so far.
+    factor: Factor,
+    /// The update W·α.
+    out: Vec<f64>,
+    /// Buffers of columns no longer used.
+    spare: Vec<Vec<f64>>,
+}
+
+/// Modified Gram–Schmidt QR of the independent columns among the first `seen` of the sequence.
+#[derive(Debug, Clone, Default)]
+struct Factor {
+    /// Orthonormal columns, one per kept column.
+    q: Vec<Vec<f64>>,
+    /// Column j of R (entries 0 ..= j), one per kept column.
+    r: Vec<Vec<f64>>,
+    /// The position in the sequence of each kept column.
+    kept: Vec<usize>,
+    /// Columns of the sequence factorised.
+    seen: usize,
+    /// −Qᵀr and α.
+    b: Vec<f64>,
+    alpha: Vec<f64>,
+}
+
+impl Factor {
+    /// Forgets the columns from position `len` of the sequence on.
+    fn truncate(&mut self, len: usize, spare: &mut Vec<Vec<f64>>) {
+        let keep = self.kept.iter().take_while(|&&p| p < len).count();
+        self.kept.truncate(keep);
+        spare.extend(self.q.drain(keep..));
+        spare.extend(self.r.drain(keep..));
+        self.seen = self.seen.min(len);
+    }
+
+    /// Orthogonalises column `v` (position `seen` of the sequence) against the kept ones; keeps it
+    /// unless it is zero, not finite or dependent on them.
+    fn push(&mut self, v: &[f64], spare: &mut Vec<Vec<f64>>) {
+        let position = self.seen;
+        self.seen += 1;
+        let norm0 = dot(v, v).sqrt();
+        if !(norm0 > 0.0 && norm0.is_finite()) {
+            return;
+        }
+        let mut u = spare.pop().unwrap_or_default();
+        u.clear();
+        u.extend_from_slice(v);
+        let mut coefficients = spare.pop().unwrap_or_default();
+        coefficients.clear();
+        for qi in &self.q {
+            let c = dot(qi, &u);
+            for (a, b) in u.iter_mut().zip(qi) {
+                *a -= c * b;
+            }
+            coefficients.push(c);
+        }
+        let norm = dot(&u, &u).sqrt();
+        if norm <= DEPENDENT * norm0 {
+            spare.push(u);
+            spare.push(coefficients);
+            return;
+        }
+        u.iter_mut().for_each(|a| *a /= norm);
+        coefficients.push(norm);
+        self.q.push(u);
+        self.r.push(coefficients);
+        self.kept.push(position);
+    }
+
+    /// α minimising |V·α + r| over the kept columns (R·α = −Qᵀr); false if none is kept.
+    fn solve(&mut self, r: &[f64]) -> bool {
+        let m = self.q.len();
+        if m == 0 {
+            return false;
+        }
+        self.b.clear();
+        self.b.extend(self.q.iter().map(|qi| -dot(qi, r)));
+        self.alpha.clear();
+        self.alpha.resize(m, 0.0);
+        for i in (0..m).rev() {
+            let mut s = self.b[i];
+            for (j, a) in self.alpha.iter().enumerate().skip(i + 1) {
+                s -= self.r[j][i] * a;
+            }
+            self.alpha[i] = s / self.r[i][i];
+        }
+        true
+    }
+}
+
+/// The columns (V, W), newest first: this step's, then the previous steps'.
+fn sequence<'a>(
+    v: &'a [Vec<f64>],
+    w: &'a [Vec<f64>],
+    old: &'a [(Vec<Vec<f64>>, Vec<Vec<f64>>)],
+) -> impl Iterator<Item = (&'a Vec<f64>, &'a Vec<f64>)> + 'a {
+    v.iter()
+        .zip(w)
+        .rev()
+        .chain(old.iter().flat_map(|(v, w)| v.iter().zip(w).rev()))
 }
 
 impl QuasiNewton {
@@ -42,9 +151,18 @@ impl QuasiNewton {
         let w = std::mem::take(&mut self.w);
         if self.reuse > 0 && !v.is_empty() {
             self.old.insert(0, (v, w));
-            self.old.truncate(self.reuse);
+            for (v, w) in self.old.drain(self.reuse.min(self.old.len())..) {
+                self.spare.extend(v);
+                self.spare.extend(w);
+            }
+        } else {
+            self.spare.extend(v);
+            self.spare.extend(w);
         }
-        self.previous = None;
+        // The sequence is now a prefix of the one factorised last.
+        let len = self.old.iter().map(|(v, _)| v.len()).sum();
+        self.factor.truncate(len, &mut self.spare);
+        self.has_previous = false;
         self.weights.clear();
     }
 
@@ -61,83 +179,76 @@ impl QuasiNewton {
     ) {
         let n = guess.len();
         if self.weights.len() != n {
-            self.weights = x_tilde.iter().map(|x| 1.0 / (atol + rtol * x.abs())).collect();
+            self.weights.clear();
+            self.weights
+                .extend(x_tilde.iter().map(|x| 1.0 / (atol + rtol * x.abs())));
+            let before = self.old.len();
             self.old.retain(|(v, _)| v.first().is_some_and(|c| c.len() == n));
+            if self.old.len() != before {
+                self.factor.truncate(0, &mut self.spare);
+            }
         }
-        let rw: Vec<f64> = r.iter().zip(&self.weights).map(|(r, w)| r * w).collect();
-        if let Some((pr, px)) = self.previous.take() {
-            self.v.push(rw.iter().zip(&pr).map(|(a, b)| a - b).collect());
-            self.w.push(x_tilde.iter().zip(&px).map(|(a, b)| a - b).collect());
+        self.rw.clear();
+        self.rw.extend(r.iter().zip(&self.weights).map(|(r, w)| r * w));
+        if self.has_previous {
+            let mut dv = self.spare.pop().unwrap_or_default();
+            dv.clear();
+            dv.extend(self.rw.iter().zip(&self.previous_r).map(|(a, b)| a - b));
+            let mut dw = self.spare.pop().unwrap_or_default();
+            dw.clear();
+            dw.extend(x_tilde.iter().zip(&self.previous_x).map(|(a, b)| a - b));
+            self.v.push(dv);
+            self.w.push(dw);
+            // The new column comes first: everything is factorised again.
+            self.factor.truncate(0, &mut self.spare);
         }
-        self.previous = Some((rw.clone(), x_tilde.to_vec()));
-        let columns: Vec<(&Vec<f64>, &Vec<f64>)> = self
-            .v
-            .iter()
-            .zip(&self.w)
-            .rev()
-            .chain(self.old.iter().flat_map(|(v, w)| v.iter().zip(w).rev()))
-            .collect();
-        match least_squares(&columns, &rw) {
-            Some(update) => {
-                for ((g, x), d) in guess.iter_mut().zip(x_tilde).zip(update) {
-                    *g = x + d;
+        self.previous_r.clone_from(&self.rw);
+        self.previous_x.clear();
+        self.previous_x.extend_from_slice(x_tilde);
+        self.has_previous = true;
+        let factor = &mut self.factor;
+        for (v, _) in sequence(&self.v, &self.w, &self.old).skip(factor.seen) {
+            factor.push(v, &mut self.spare);
+        }
+        if factor.solve(&self.rw) {
+            self.out.clear();
+            self.out.resize(n, 0.0);
+            let mut kept = factor.kept.iter().zip(&factor.alpha).peekable();
+            for (position, (_, w)) in sequence(&self.v, &self.w, &self.old).enumerate() {
+                let Some(&(&p, &a)) = kept.peek() else { break };
+                if p == position {
+                    for (o, x) in self.out.iter_mut().zip(w) {
+                        *o += a * x;
+                    }
+                    kept.next();
                 }
             }
-            None => {
-                for (g, r) in guess.iter_mut().zip(r) {
-                    *g += omega * r;
-                }
+            for ((g, x), d) in guess.iter_mut().zip(x_tilde).zip(&self.out) {
+                *g = x + d;
+            }
+        } else {
+            for (g, r) in guess.iter_mut().zip(r) {
+                *g += omega * r;
             }
         }
     }
 }
 
-/// W·α with α minimising |V·α + r| over the independent columns (V, W) in order; None if none is.
+/// W·α with α minimising |V·α + r| over the independent columns (V, W) in order; None if none is
+/// (the factorisation from scratch, for the tests).
+#[cfg(test)]
 fn least_squares(columns: &[(&Vec<f64>, &Vec<f64>)], r: &[f64]) -> Option<Vec<f64>> {
-    let mut q: Vec<Vec<f64>> = Vec::new();
-    let mut rr: Vec<Vec<f64>> = Vec::new();
-    let mut kept: Vec<&Vec<f64>> = Vec::new();
-    for &(v, w) in columns {
-        let norm0 = dot(v, v).sqrt();
-        if !(norm0 > 0.0 && norm0.is_finite()) {
-            continue;
-        }
-        let mut u = v.clone();
-        let mut coefficients = Vec::with_capacity(q.len() + 1);
-        for qi in &q {
-            let c = dot(qi, &u);
-            for (a, b) in u.iter_mut().zip(qi) {
-                *a -= c * b;
-            }
-            coefficients.push(c);
-        }
-        let norm = dot(&u, &u).sqrt();
-        if norm <= DEPENDENT * norm0 {
-            continue;
-        }
-        u.iter_mut().for_each(|a| *a /= norm);
-        coefficients.push(norm);
-        q.push(u);
-        rr.push(coefficients);
-        kept.push(w);
+    let mut factor = Factor::default();
+    let mut spare = Vec::new();
+    for (v, _) in columns {
+        factor.push(v, &mut spare);
     }
-    if q.is_empty() {
+    if !factor.solve(r) {
         return None;
     }
-    // R·α = −Qᵀr, R upper triangular with column j's entries in rr[j].
-    let m = q.len();
-    let b: Vec<f64> = q.iter().map(|qi| -dot(qi, r)).collect();
-    let mut alpha = vec![0.0; m];
-    for i in (0..m).rev() {
-        let mut s = b[i];
-        for (j, a) in alpha.iter().enumerate().skip(i + 1) {
-            s -= rr[j][i] * a;
-        }
-        alpha[i] = s / rr[i][i];
-    }
     let mut out = vec![0.0; r.len()];
-    for (a, w) in alpha.iter().zip(kept) {
-        for (o, x) in out.iter_mut().zip(w) {
+    for (&p, a) in factor.kept.iter().zip(&factor.alpha) {
+        for (o, x) in out.iter_mut().zip(columns[p].1) {
             *o += a * x;
         }
     }
@@ -212,6 +323,127 @@ mod tests {
             }
             // Step 1: relaxation, then two secant updates; step 2: the reused columns are exact.
             assert_eq!(sweeps, if step == 0 { 4 } else { 2 }, "step {step}");
+        }
+    }
+
+    /// A small deterministic generator of values in [−1, 1).
+    fn noise(seed: &mut u64) -> f64 {
+        *seed = seed
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        // The top 53 bits as a fraction.
+        #[allow(clippy::cast_precision_loss)]
+        let f = (*seed >> 11) as f64 / (1u64 << 53) as f64;
+        2.0 * f - 1.0
+    }
+
+    /// A nonlinear fixed-point map of dimension 12 (a contraction plus a small quadratic term)
+    /// whose right-hand side moves from step to step.
+    fn map(x: &[f64], step: usize) -> Vec<f64> {
+        let n = x.len();
+        (0..n)
+            .map(|i| {
+                let j = (i + 1) % n;
+                let k = (i + 5) % n;
+                1.3 * x[i] - 0.4 * x[j] + 0.2 * x[k] + 0.05 * x[j] * x[j] + (i + step) as f64 * 0.1
+            })
+            .collect()
+    }
+
+    /// Against an independent reference: every update's guess is x̃ + W·α with α the dense least
+    /// squares solution (nalgebra's SVD) of V·α ≈ −r over the sequence of columns, this step's
+    /// newest first then the reused steps', V weighted by the step's weights — over several macro
+    /// steps that reuse (and drop) columns of the previous ones.
+    #[test]
+    fn updates_match_a_dense_least_squares_solution() {
+        let n = 20;
+        let (atol, rtol) = (1e-3, 1e-2);
+        let mut qn = QuasiNewton::new(2);
+        // The reference's own copy of the columns: (weighted Δr, Δx̃) per step, newest step first.
+        let mut steps: Vec<(Vec<Vec<f64>>, Vec<Vec<f64>>)> = Vec::new();
+        let mut seed = 7;
+        let mut x: Vec<f64> = (0..n).map(|_| noise(&mut seed)).collect();
+        let mut compared = 0;
+        for step in 0..6 {
+            qn.start_step();
+            steps.insert(0, (Vec::new(), Vec::new()));
+            steps.truncate(3);
+            let mut weights = Vec::new();
+            let mut previous: Option<(Vec<f64>, Vec<f64>)> = None;
+            for _ in 0..3 {
+                let xt = map(&x, step);
+                let r: Vec<f64> = xt.iter().zip(&x).map(|(a, b)| a - b).collect();
+                if weights.is_empty() {
+                    weights = xt.iter().map(|v: &f64| 1.0 / (atol + rtol * v.abs())).collect();
+                }
+                let rw: Vec<f64> = r.iter().zip(&weights).map(|(a, b)| a * b).collect();
+                if let Some((pr, px)) = &previous {
+                    steps[0].0.push(rw.iter().zip(pr).map(|(a, b)| a - b).collect());
+                    steps[0].1.push(xt.iter().zip(px).map(|(a, b)| a - b).collect());
+                }
+                previous = Some((rw.clone(), xt.clone()));
+                let columns: Vec<(&Vec<f64>, &Vec<f64>)> =
+                    steps.iter().flat_map(|(v, w)| v.iter().zip(w).rev()).collect();
+                let mut next = x.clone();
+                qn.update(&mut next, &xt, &r, atol, rtol, 0.5);
+                if !columns.is_empty() {
+                    let m = columns.len();
+                    let vm = nalgebra::DMatrix::from_fn(n, m, |i, j| columns[j].0[i]);
+                    let wm = nalgebra::DMatrix::from_fn(n, m, |i, j| columns[j].1[i]);
+                    let b = -nalgebra::DVector::from_vec(rw.clone());
+                    let svd = vm.svd(true, true);
+                    let s = &svd.singular_values;
+                    let condition = s.max() / s.min();
+                    assert!(condition < 1e8, "independent columns: condition {condition:e}");
+                    let alpha = svd.solve(&b, 0.0).unwrap();
+                    let want = nalgebra::DVector::from_vec(xt.clone()) + wm * alpha;
+                    for i in 0..n {
+                        let scale = 1.0 + want[i].abs();
+                        assert!(
+                            (next[i] - want[i]).abs() < 1e-14 * condition.max(1.0) * scale,
+                            "step {step}, {m} columns, condition {condition:e}, x[{i}] = {} vs {}",
+                            next[i],
+                            want[i]
+                        );
+                    }
+                    compared += 1;
+                }
+                x = next;
+            }
+        }
+        assert!(compared >= 12, "{compared} updates compared");
+    }
+
+    /// The step's first update reuses the last factorisation: the guesses are bit for bit those of
+    /// factorising the (shortened) sequence from scratch, as `least_squares` does.
+    #[test]
+    fn the_reused_factorisation_is_the_one_from_scratch() {
+        let n = 12;
+        let (atol, rtol) = (1e-3, 1e-2);
+        let mut fresh = QuasiNewton::new(2);
+        let mut kept = QuasiNewton::new(2);
+        let mut seed = 11;
+        let mut x: Vec<f64> = (0..n).map(|_| noise(&mut seed)).collect();
+        for step in 0..6 {
+            fresh.start_step();
+            kept.start_step();
+            // Forgetting the factorisation makes `fresh` factorise every sequence from scratch.
+            fresh.factor = Factor::default();
+            for _ in 0..4 {
+                let xt = map(&x, step);
+                let r: Vec<f64> = xt.iter().zip(&x).map(|(a, b)| a - b).collect();
+                let mut a = x.clone();
+                let mut b = x.clone();
+                fresh.factor = Factor::default();
+                fresh.update(&mut a, &xt, &r, atol, rtol, 0.5);
+                kept.update(&mut b, &xt, &r, atol, rtol, 0.5);
+                assert_eq!(
+                    a.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+                    b.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+                    "step {step}"
+                );
+                x = b;
+            }
         }
     }
 

@@ -264,7 +264,8 @@ fn iterative(
         order,
         group,
     })
-    .with_predictor(predictor.into());
+    .with_predictor(predictor.into())
+    .with_threads(args.threads);
     Ok(match quasi_newton {
         Some(reuse) => it.with_quasi_newton(reuse),
         None => it,

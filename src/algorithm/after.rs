@@ -1,0 +1,155 @@
+//! The units outside the iterative algorithm's group: stepped once per macro step after the group
+//! has converged, in order, each with the newest values (a Gauss–Seidel step) — on a pool of threads
+//! where that gives the same values.
+//!
+//! The order is cut into stages: a unit starts a new stage when it takes an input from a unit before
+//! it in the current stage. Within a stage no unit reads another one's output from this step, so
+//! gathering every input of the stage first and then stepping its units in any order, or at once,
+//! gives exactly what stepping them one after another does (an input from a unit later in the order
+//! still sees that unit's value of the last step, as it does in order). Without an after → after
+//! connection the whole order is one stage; a chain of them falls back to stepping one by one.
+//!
+//! A stage with several units steps them on `threads` threads: the caller takes the first share and
+//! a pool kept for the run the others (each instance is used by one thread at a time, as FMI 2.0
+//! allows for different instances). The observed values are read afterwards on the caller in order,
+//! and the error of the first failing unit in order is returned, as stepping in order would: units
+//! after it have then stepped too, but their values are not read (they keep those of the last step).
+
+use std::ops::Range;
+use std::sync::Arc;
+
+use crate::fmi2::Fmi2Error;
+
+use super::{Coupled, RunError, Slot};
+
+/// The units stepped after the group, in order, and the stages they can step in parallel in.
+#[derive(Debug, Clone, Default)]
+pub struct After {
+    /// The units, in order.
+    units: Vec<usize>,
+    /// The stages, as ranges of `units`.
+    stages: Vec<Range<usize>>,
+    /// Per unit of the system, its stage + 1 (0: not stepped after the group).
+    stage_of: Vec<usize>,
+    /// Threads a stage steps on (the caller included).
+    threads: usize,
+    /// The threads besides the caller's, kept for the run.
+    pool: Option<Arc<rayon::ThreadPool>>,
+}
+
+impl After {
+    /// The `units` (in order) of `coupled`, to step on up to `threads` threads (0 or 1: on the
+    /// caller's); starts the pool if a stage has several units.
+    pub fn new(coupled: &Coupled, units: Vec<usize>, threads: usize) -> Result<After, RunError> {
+        let n = coupled.slots.len();
+        let mut stage_of = vec![0; n];
+        let mut stages: Vec<Range<usize>> = Vec::new();
+        for (i, &u) in units.iter().enumerate() {
+            let current = stages.len();
+            let depends = (0..coupled.incoming(u)).any(|k| {
+                let from = coupled.incoming_from(u, k);
+                current > 0 && from != u && stage_of.get(from) == Some(&current)
+            });
+            match stages.last_mut() {
+                Some(stage) if !depends => stage.end = i + 1,
+                _ => stages.push(i..i + 1),
+            }
+            if let Some(s) = stage_of.get_mut(u) {
+                *s = stages.len();
+            }
+        }
+        let widest = stages.iter().map(ExactSizeIterator::len).max().unwrap_or(0);
+        let threads = threads.min(widest).max(1);
+        let pool = if threads > 1 {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads - 1)
+                .thread_name(|i| format!("railcosim-after-{i}"))
+                .build()
+                .map_err(|e| RunError::Settings(format!("cannot start {threads} stepping threads: {e}")))?;
+            Some(Arc::new(pool))
+        } else {
+            None
+        };
+        log::debug!(
+            "{} units step after the group, in {} stages, on {threads} threads",
+            units.len(),
+            stages.len()
+        );
+        Ok(After {
+            units,
+            stages,
+            stage_of,
+            threads,
+            pool,
+        })
+    }
+
+    /// Steps every unit from `t` to `t + h` with the newest values, as in order.
+    pub fn step(&self, coupled: &mut Coupled, t: f64, h: f64) -> Result<(), RunError> {
+        for (s, stage) in self.stages.iter().enumerate() {
+            let units = &self.units[stage.clone()];
+            match &self.pool {
+                Some(pool) if units.len() > 1 => self.step_parallel(pool, coupled, s + 1, units, t, h)?,
+                _ => {
+                    for &u in units {
+                        coupled.gather(u);
+                        coupled.slots[u]
+                            .advance(t, h, true)
+                            .map_err(|e| RunError::unit(t, e))?;
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// One stage (`mark` = its index + 1) of `units`, on the caller and the pool.
+    fn step_parallel(
+        &self,
+        pool: &rayon::ThreadPool,
+        coupled: &mut Coupled,
+        mark: usize,
+        units: &[usize],
+        t: f64,
+        h: f64,
+    ) -> Result<(), RunError> {
+        for &u in units {
+            coupled.gather(u);
+        }
+        let mut slots: Vec<(usize, &mut Slot)> = coupled
+            .slots
+            .iter_mut()
+            .enumerate()
+            .filter(|(u, _)| self.stage_of.get(*u) == Some(&mark))
+            .collect();
+        let chunk = slots.len().div_ceil(self.threads);
+        let mut failed: Vec<Option<(usize, Fmi2Error)>> = Vec::new();
+        failed.resize_with(slots.len().div_ceil(chunk), || None);
+        pool.in_place_scope(|scope| {
+            let mut parts = slots.chunks_mut(chunk).zip(failed.iter_mut());
+            let first = parts.next();
+            for (part, out) in parts {
+                scope.spawn(move |_| *out = step_part(part, t, h));
+            }
+            if let Some((part, out)) = first {
+                *out = step_part(part, t, h);
+            }
+        });
+        drop(slots);
+        for &u in units {
+            if let Some(e) = failed.iter_mut().find_map(|f| f.take_if(|(v, _)| *v == u)) {
+                return Err(RunError::unit(t, e.1));
+            }
+            coupled.slots[u]
+                .read_observed()
+                .map_err(|e| RunError::unit(t, e))?;
+        }
+        Ok(())
+    }
+}
+
+/// Writes the inputs of and steps each unit of `part` in turn; the first failure, if any.
+fn step_part(part: &mut [(usize, &mut Slot)], t: f64, h: f64) -> Option<(usize, Fmi2Error)> {
+    part.iter_mut()
+        .find_map(|(u, slot)| slot.write_and_step(t, h, true).err().map(|e| (*u, e)))
+}
