@@ -3,6 +3,7 @@
 
 pub mod cfd_table;
 pub mod csv_line;
+mod exact;
 mod forcing;
 pub mod load;
 pub mod mapping;

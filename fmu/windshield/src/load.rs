@@ -347,6 +347,41 @@ impl<'a> SyntheticView<'a> {
     }
 }
 
+/// The samples of [`SyntheticLoad::samples_between`]: (time, all channels) of grid indices j, j + 1, … while
+/// the time t0 + j·dt lies before t_b and the next sample exists.
+#[derive(Clone, Debug)]
+pub struct Samples<'a> {
+    t0: f64,
+    dt: f64,
+    /// Time of sample j.
+    t: f64,
+    j: u64,
+    t_b: f64,
+    /// Grid index of rows[0].
+    first: u64,
+    /// One past the last grid index kept.
+    end: u64,
+    rows: &'a [f64],
+    channels: usize,
+}
+
+impl<'a> Iterator for Samples<'a> {
+    type Item = (f64, &'a [f64]);
+
+    #[inline]
+    fn next(&mut self) -> Option<Self::Item> {
+        if !(self.t < self.t_b && self.j >= self.first && self.j + 1 < self.end) {
+            return None;
+        }
+        let a = (self.j - self.first) as usize * self.channels;
+        let row = self.rows.get(a..a + self.channels)?;
+        let t = self.t;
+        self.j += 1;
+        self.t = self.t0 + self.j as f64 * self.dt;
+        Some((t, row))
+    }
+}
+
 impl SyntheticLoad {
     /// Build the generator for the given modal data and surface.
     pub fn new(
@@ -487,6 +522,23 @@ impl SyntheticLoad {
             samples: &self.buffer[self.offset..],
             channels: self.channels,
         })
+    }
+
+    /// The samples strictly between t_a and t_b (covered by `ensure`) with their times, in time
+    /// order: those [`SyntheticLoad::for_each_sample`] visits.
+    pub fn samples_between(&self, t_a: f64, t_b: f64) -> Samples<'_> {
+        let t = self.next_breakpoint(t_a);
+        Samples {
+            t0: self.t0,
+            dt: self.dt,
+            t,
+            j: ((t - self.t0) / self.dt).round() as u64,
+            t_b,
+            first: self.first,
+            end: self.first + self.samples(),
+            rows: &self.buffer[self.offset..],
+            channels: self.channels,
+        }
     }
 
     /// Call `f(time, row)` for every sample strictly between t_a and t_b (covered by `ensure`).

@@ -9,10 +9,11 @@ use std::path::PathBuf;
 use std::sync::Arc;
 
 use dynamics::dopri::Tolerances;
-use dynamics::sdof::{ExactBank, Oscillator};
+use dynamics::sdof::Oscillator;
 use fmi2_export::{Environment, Log, UnitError, UnitResult};
 use serde::{Deserialize, Serialize};
 
+use crate::exact::ExactLanes;
 use crate::forcing::{Forcing, Held, ModalRhs};
 use crate::load::{Projection, SampledLoad, SyntheticLoad, SyntheticSpec, SYNTHETIC_BAND};
 use crate::mapping::Surface;
@@ -100,7 +101,7 @@ enum Integrator {
     /// `held` are the forcing constants it was run with.
     Rk45 { dopri: Box<Rk45>, held: Vec<f64> },
     /// Exact discrete solution; a few cached transition matrices per step length.
-    Exact { cache: Vec<ExactBank> },
+    Exact { cache: Vec<ExactLanes> },
 }
 
 /// Largest rk45 step, s (bounds how far ahead the synthetic load is generated).
@@ -116,6 +117,9 @@ pub struct Model {
     osc: Vec<Oscillator>,
     /// Γ_i = Σ_k φ_i(k)·m_k·s_k/b, kg.
     gamma: Vec<f64>,
+    /// (Γ_i/M_i, 2ζ_iω_i, ω_i²) per mode, formed once (the products the step formed per call, in
+    /// the same order: (2·ζ)·ω and ω·ω).
+    base: Vec<[f64; 3]>,
     proj: Arc<Projection>,
     synthetic: Option<SyntheticLoad>,
     file: Option<SampledLoad>,
@@ -441,10 +445,17 @@ impl Model {
                 )));
             }
         };
+        let base = osc
+            .iter()
+            .zip(&gamma)
+            .zip(&data.modes)
+            .map(|((o, g), m)| [g / m.modal_mass_kg, 2.0 * o.zeta * o.omega, o.omega * o.omega])
+            .collect();
         Ok(Self {
             data: Arc::new(data),
             osc,
             gamma,
+            base,
             proj: Arc::new(proj),
             synthetic,
             file,
@@ -503,11 +514,10 @@ impl Model {
                 }
                 self.proj.apply(&f[..npts], out);
             }
-            // Base motion normal to this part: u_b = n_y·dy.
+            // Base motion normal to this part: u_b = n_y·dy; (Γ_i/M_i)(2ζ_iω_i u̇_b + ω_i² u_b).
             let (ub, vb) = (side.normal_y() * u.dy, side.normal_y() * u.vy);
-            for (i, o) in self.osc.iter().enumerate() {
-                let g = self.gamma[i] / self.data.modes[i].modal_mass_kg;
-                out[i] += g * (2.0 * o.zeta * o.omega * vb + o.omega * o.omega * ub);
+            for (o, &[g, two_zeta_omega, omega2]) in out.iter_mut().zip(&self.base) {
+                *o += g * (two_zeta_omega * vb + omega2 * ub);
             }
         }
         held
@@ -546,8 +556,13 @@ impl Model {
         let held = self.held(u);
         let q_dyn = Self::dynamic_pressure(u, p);
         if let Some(s) = &mut self.synthetic {
+            // rk45's last step may end up to RK45_H_MAX past t_end; the exact walk ends at t_end.
+            let ahead = match self.integrator {
+                Integrator::Rk45 { .. } => RK45_H_MAX,
+                Integrator::Exact { .. } => 0.0,
+            };
             s.trim(self.t);
-            s.ensure(t_end + RK45_H_MAX + 2.0 * p.load_dt);
+            s.ensure(t_end + ahead + 2.0 * p.load_dt);
         }
         let forcing = Forcing {
             osc: &self.osc,
@@ -574,49 +589,7 @@ impl Model {
                 self.steps = dopri.stats().accepted;
             }
             Integrator::Exact { cache } => {
-                let nc = self.osc.len() + 1;
-                let mut f0 = vec![0.0; 2 * nc];
-                let mut f1 = vec![0.0; 2 * nc];
-                let mut tau = self.t;
-                forcing.loads(tau, &mut f0);
-                let (x, osc, steps) = (&mut self.x, &self.osc, &mut self.steps);
-                // One exact step from tau to `to` with the loads f0 → f1 (both linear in between).
-                let mut advance = |tau: &mut f64, to: f64, f0: &mut Vec<f64>, f1: &mut Vec<f64>| {
-                    let h = to - *tau;
-                    if h > 1e-12 * to.abs().max(1.0) {
-                        exact_advance(exact_bank(cache, osc, h), x, f0, f1);
-                        *steps += 1;
-                    }
-                    std::mem::swap(f0, f1);
-                    *tau = to;
-                };
-                // Walk the samples of the one time-varying source directly; merge breakpoints when both.
-                match (forcing.synthetic, forcing.file) {
-                    (Some(syn), None) => syn.for_each_sample(tau, t_end, |ts, row| {
-                        for ((o, h), r) in f1.iter_mut().zip(held.iter()).zip(row) {
-                            *o = h + q_dyn * r;
-                        }
-                        advance(&mut tau, ts, &mut f0, &mut f1);
-                    }),
-                    (None, Some(file)) => file.for_each_sample(tau, t_end, |ts, row| {
-                        for ((o, h), r) in f1.iter_mut().zip(held.iter()).zip(row) {
-                            *o = h + r;
-                        }
-                        advance(&mut tau, ts, &mut f0, &mut f1);
-                    }),
-                    (syn, file) => loop {
-                        let next = syn
-                            .map_or(f64::INFINITY, |s| s.next_breakpoint(tau))
-                            .min(file.map_or(f64::INFINITY, |f| f.next_breakpoint(tau)));
-                        if next >= t_end {
-                            break;
-                        }
-                        forcing.loads(next, &mut f1);
-                        advance(&mut tau, next, &mut f0, &mut f1);
-                    },
-                }
-                forcing.loads(t_end, &mut f1);
-                advance(&mut tau, t_end, &mut f0, &mut f1);
+                self.steps += crate::exact::advance(cache, &forcing, &mut self.x, self.t, t_end);
             }
         }
         if let Some(k) = self.x.iter().position(|v| !v.is_finite()) {
@@ -696,11 +669,11 @@ impl Model {
             let (y, yd) = x.split_at(n);
             // Lever share of (aerodynamic force − inertia) on car j+1's wall; Γ_i = Σ_k φ_i m_k s_k/b.
             let inertia: f64 = self
-                .osc
+                .base
                 .iter()
                 .enumerate()
-                .map(|(i, o)| {
-                    let ydd = loads[si * nc + i] - 2.0 * o.zeta * o.omega * yd[i] - o.omega * o.omega * y[i];
+                .map(|(i, &[_, two_zeta_omega, omega2])| {
+                    let ydd = loads[si * nc + i] - two_zeta_omega * yd[i] - omega2 * y[i];
                     self.gamma[i] * ydd
                 })
                 .sum();
@@ -716,29 +689,4 @@ impl Model {
     pub fn force_z(u: &Inputs, p: &Parameters) -> f64 {
         -p.stiffness_z * u.dz - p.damping_z * u.vz
     }
-}
-
-/// Advance both sides' modal states exactly over one step with loads per side's channels f0 → f1.
-fn exact_advance(bank: &ExactBank, x: &mut [f64], f0: &[f64], f1: &[f64]) {
-    let n = x.len() / 4;
-    for (side, xs) in x.chunks_exact_mut(2 * n).enumerate() {
-        let (ys, vs) = xs.split_at_mut(n);
-        let ch = side * (n + 1)..side * (n + 1) + n;
-        bank.step(ys, vs, &f0[ch.clone()], &f1[ch]);
-    }
-}
-
-/// The transition coefficients for step h, reusing a cached set when h matches to 1e-9 relative.
-fn exact_bank<'a>(cache: &'a mut Vec<ExactBank>, osc: &[Oscillator], h: f64) -> &'a ExactBank {
-    let idx = match cache.iter().position(|b| (b.h - h).abs() <= 1e-9 * h) {
-        Some(i) => i,
-        None => {
-            if cache.len() >= 8 {
-                cache.remove(0);
-            }
-            cache.push(ExactBank::new(osc, h));
-            cache.len() - 1
-        }
-    };
-    &cache[idx]
 }
