@@ -6,7 +6,7 @@ pub mod model;
 pub mod structure;
 pub mod variables;
 
-use fmi2_export::unit::no_variable;
+use fmi2_export::unit::{no_variable, not_finite, not_settable};
 use fmi2_export::variables::array_index as indexed;
 use fmi2_export::{Environment, Log, ModelInfo, Unit, UnitError, UnitResult, ValueReference};
 use serde::{Deserialize, Serialize};
@@ -71,6 +71,7 @@ impl Bridge {
 
     /// An array variable: value reference = base + k (k = 1 … count), the bases 100 apart
     /// (variables.rs); field = base/100.
+    #[inline]
     fn array_real(&self, vr: ValueReference) -> Option<f64> {
         let (field, k) = ((vr / 100) as usize, (vr % 100) as usize);
         let i = k.checked_sub(1)?;
@@ -98,26 +99,21 @@ impl Bridge {
 
     /// Output `field` (variables.rs numbering) of load i; a load moved since the last step is
     /// evaluated at its new position.
+    #[inline]
     fn load_output(&self, i: usize, field: usize) -> f64 {
-        const DY: usize = (vr::LOAD_DY / 100) as usize;
-        const AY: usize = (vr::LOAD_AY / 100) as usize;
-        let evaluated;
-        let o = match &self.model {
-            Some(m) if self.moved >> i & 1 == 1 => {
-                let mut out = self.outputs.clone();
-                m.load_outputs(&self.inputs, i, &mut out);
-                evaluated = out;
-                &evaluated
-            }
-            _ => &self.outputs,
-        };
-        let at = |a: &[[f64; 3]], c: usize| a.get(i).map_or(0.0, |x| x[c]);
-        match field - DY {
-            c @ 0..=2 => at(&o.d, c),
-            c @ 3..=5 => at(&o.v, c - 3),
-            c @ 6..=7 => o.slope.get(i).map_or(0.0, |x| x[c - 6]),
-            _ => at(&o.a, field - AY),
+        match &self.model {
+            Some(m) if self.moved >> i & 1 == 1 => self.moved_load_output(m, i, field),
+            _ => load_field(&self.outputs, i, field),
         }
+    }
+
+    /// [`Bridge::load_output`] of a load moved since the last step.
+    #[cold]
+    #[inline(never)]
+    fn moved_load_output(&self, m: &Model, i: usize, field: usize) -> f64 {
+        let mut out = self.outputs.clone();
+        m.load_outputs(&self.inputs, i, &mut out);
+        load_field(&out, i, field)
     }
 
     fn input_field(&mut self, vr: ValueReference) -> Option<&mut f64> {
@@ -133,6 +129,20 @@ impl Bridge {
         } else {
             None
         }
+    }
+}
+
+/// Output `field` (variables.rs numbering) of load i in `o` (0 for a load without outputs).
+#[inline]
+fn load_field(o: &Outputs, i: usize, field: usize) -> f64 {
+    const DY: usize = (vr::LOAD_DY / 100) as usize;
+    const AY: usize = (vr::LOAD_AY / 100) as usize;
+    let at = |a: &[[f64; 3]], c: usize| a.get(i).map_or(0.0, |x| x[c]);
+    match field - DY {
+        c @ 0..=2 => at(&o.d, c),
+        c @ 3..=5 => at(&o.v, c - 3),
+        c @ 6..=7 => o.slope.get(i).map_or(0.0, |x| x[c - 6]),
+        _ => at(&o.a, field - AY),
     }
 }
 
@@ -177,6 +187,7 @@ impl Unit for Bridge {
         self.advance(current_time + step_size)
     }
 
+    #[inline]
     fn get_real(&self, vr: ValueReference) -> UnitResult<f64> {
         let value = if vr >= vr::LOAD_X {
             self.array_real(vr)
@@ -186,20 +197,19 @@ impl Unit for Bridge {
         value.ok_or_else(|| no_variable("Real", vr))
     }
 
+    #[inline]
     fn set_real(&mut self, vr: ValueReference, value: f64) -> UnitResult<()> {
-        if let Some(f) = self.params.real_mut(vr) {
-            *f = value;
-            return Ok(());
+        if vr < vr::LOAD_X {
+            if let Some(f) = self.params.real_mut(vr) {
+                *f = value;
+                return Ok(());
+            }
         }
         if !value.is_finite() {
-            return Err(UnitError::new(format!(
-                "input with value reference {vr}: {value} is not a finite number"
-            )));
+            return Err(not_finite(vr, value));
         }
         let Some(f) = self.input_field(vr) else {
-            return Err(UnitError::new(format!(
-                "variable with value reference {vr} cannot be set"
-            )));
+            return Err(not_settable(vr));
         };
         *f = value;
         // A new load position changes that load's outputs only, evaluated when read (a master sets

@@ -43,6 +43,8 @@ mod vr {
     pub const LABEL: u32 = 8;
     pub const FAIL_AT: u32 = 9;
     pub const C: u32 = 10;
+    /// The damping the toy refuses in `set_real`.
+    pub const REFUSED_C: f64 = 13.0;
     pub const T_SEEN: u32 = 11;
     pub const RESOURCES: u32 = 12;
     pub const DAMPED: u32 = 13;
@@ -212,6 +214,8 @@ impl Unit for Toy {
             vr::F => self.f = value,
             vr::X0 => self.x0 = value,
             vr::FAIL_AT => self.fail_at = value,
+            // A value the description admits and the unit refuses: the glue must name the variable.
+            vr::C if value == vr::REFUSED_C => return Err(UnitError::new("the toy refuses this damping")),
             vr::C => self.c = value,
             _ => return Err(no_variable("Real", r)),
         }
@@ -841,6 +845,34 @@ fn repeated_value_reference_arrays_answer_as_fresh_ones() {
     fmu.restart();
     assert_eq!(set([vr::F, vr::K], [6.0, 3.0]), fmi2OK);
     assert_eq!(get([vr::F, vr::K]), (fmi2OK, [6.0, 3.0]));
+}
+
+/// A value the unit refuses inside an array (the batch `set_reals` fails): the error names the
+/// variable, as a single `set_real` would; the instance works again after a reset.
+#[test]
+fn a_value_the_unit_refuses_in_an_array_is_named() {
+    let fmu = Fmu::new();
+    let vrs = [vr::F, vr::C];
+    for _ in 0..2 {
+        assert_eq!(fmu.setup(0.0, None), fmi2OK);
+        assert_eq!(fmu.enter(), fmi2OK);
+        fmu.clear_log();
+        let vals = [2.5, vr::REFUSED_C];
+        assert_eq!(
+            unsafe { fmi2_set_real::<Toy>(fmu.c, vrs.as_ptr(), 2, vals.as_ptr()) },
+            fmi2Error
+        );
+        fmu.expect_error(&["fmi2SetReal", "setting 'c' failed", "refuses this damping"]);
+        assert_eq!(fmu.reset(), fmi2OK);
+    }
+    assert_eq!(fmu.setup(0.0, None), fmi2OK);
+    assert_eq!(fmu.enter(), fmi2OK);
+    let vals = [1.5, 0.2];
+    assert_eq!(
+        unsafe { fmi2_set_real::<Toy>(fmu.c, vrs.as_ptr(), 2, vals.as_ptr()) },
+        fmi2OK
+    );
+    assert_eq!((fmu.get_real(vr::F), fmu.get_real(vr::C)), (1.5, 0.2));
 }
 
 #[test]

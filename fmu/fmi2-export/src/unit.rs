@@ -102,6 +102,22 @@ pub trait Unit: Clone + Send + Serialize + DeserializeOwned + 'static {
     /// Set a Real variable (already checked: known, settable now, finite).
     fn set_real(&mut self, vr: ValueReference, value: f64) -> UnitResult<()>;
 
+    /// Values of the Real variables `vrs` into `out` (as long): `get_real` of each, in one call.
+    fn get_reals(&self, vrs: &[ValueReference], out: &mut [f64]) -> UnitResult<()> {
+        for (&vr, slot) in vrs.iter().zip(out) {
+            *slot = self.get_real(vr)?;
+        }
+        Ok(())
+    }
+    /// Set the Real variables `vrs` to `values` (as long) in order: `set_real` of each, in one call;
+    /// stops at the first failure.
+    fn set_reals(&mut self, vrs: &[ValueReference], values: &[f64]) -> UnitResult<()> {
+        for (&vr, &value) in vrs.iter().zip(values) {
+            self.set_real(vr, value)?;
+        }
+        Ok(())
+    }
+
     /// Value of an Integer variable.
     fn get_integer(&self, vr: ValueReference) -> UnitResult<i32> {
         Err(no_variable("Integer", vr))
@@ -131,6 +147,21 @@ pub trait Unit: Clone + Send + Serialize + DeserializeOwned + 'static {
 }
 
 /// The error for a value reference a unit does not handle for a type.
+#[cold]
 pub fn no_variable(kind: &str, vr: ValueReference) -> UnitError {
     UnitError::new(format!("no {kind} variable with value reference {vr}"))
+}
+
+/// The error for a non-finite value given to an input.
+#[cold]
+pub fn not_finite(vr: ValueReference, value: f64) -> UnitError {
+    UnitError::new(format!(
+        "input with value reference {vr}: {value} is not a finite number"
+    ))
+}
+
+/// The error for setting a variable that is neither an input nor a parameter.
+#[cold]
+pub fn not_settable(vr: ValueReference) -> UnitError {
+    UnitError::new(format!("variable with value reference {vr} cannot be set"))
 }

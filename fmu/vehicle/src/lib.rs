@@ -10,7 +10,7 @@ pub mod hertz;
 pub mod model;
 pub mod variables;
 
-use fmi2_export::unit::no_variable;
+use fmi2_export::unit::{no_variable, not_finite, not_settable};
 use fmi2_export::{Environment, Log, ModelInfo, Unit, UnitError, UnitResult, ValueReference};
 use serde::{Deserialize, Serialize};
 
@@ -78,6 +78,36 @@ impl Vehicle {
         self.model.as_ref().map(|m| m.outputs())
     }
 
+    /// An array variable or train.speed (the value references from vr::TRACK on).
+    #[inline]
+    fn array_real(&self, vr: ValueReference) -> Option<f64> {
+        let o = self.outputs();
+        match real_slot(vr) {
+            Some(RealSlot::Track(k, c)) => self.inputs.track.get(k).and_then(|t| t.get(c)).copied(),
+            Some(RealSlot::GangwayForce(j, c)) => self.inputs.gangway.get(j).and_then(|g| g.get(c)).copied(),
+            Some(RealSlot::TrainSpeed) => Some(self.params.speed),
+            Some(RealSlot::Wheel(k, c)) => Some(match (o.and_then(|o| o.wheel.get(k)), c) {
+                (None, 0) => model::PARKED_X,
+                (None, _) => 0.0,
+                (Some(w), 0) => w.x,
+                (Some(w), 1..=3) => w.on_track[c - 1],
+                (Some(w), 4 | 5) => w.q[c - 4],
+                (Some(w), _) => w.p[c - 6],
+            }),
+            Some(RealSlot::Gangway(j, c)) => Some(o.and_then(|o| o.gangway.get(j)).map_or(0.0, |g| g[c])),
+            Some(RealSlot::Car(i, c)) => Some(match c {
+                0 | 1 => o.and_then(|o| o.accel.get(i)).map_or(0.0, |a| a[c]),
+                _ => o.and_then(|o| o.safety.get(i)).map_or(0.0, |s| match c {
+                    2 => s.q_max,
+                    3 => s.derailment_max,
+                    4 => s.offload_max,
+                    _ => s.overturning_max,
+                }),
+            }),
+            None => None,
+        }
+    }
+
     fn input_field(&mut self, vr: ValueReference) -> Option<&mut f64> {
         match real_slot(vr)? {
             RealSlot::Track(k, c) => self.inputs.track.get_mut(k)?.get_mut(c),
@@ -127,55 +157,34 @@ impl Unit for Vehicle {
         self.advance(current_time + step_size, log)
     }
 
+    #[inline]
     fn get_real(&self, vr: ValueReference) -> UnitResult<f64> {
-        if let Some(v) = self.params.real(vr) {
-            return Ok(v);
-        }
-        let o = self.outputs();
-        let value = match real_slot(vr) {
-            Some(RealSlot::Track(k, c)) => self.inputs.track.get(k).and_then(|t| t.get(c)).copied(),
-            Some(RealSlot::GangwayForce(j, c)) => self.inputs.gangway.get(j).and_then(|g| g.get(c)).copied(),
-            Some(RealSlot::TrainSpeed) => Some(self.params.speed),
-            Some(RealSlot::Wheel(k, c)) => Some(match (o.and_then(|o| o.wheel.get(k)), c) {
-                (None, 0) => model::PARKED_X,
-                (None, _) => 0.0,
-                (Some(w), 0) => w.x,
-                (Some(w), 1..=3) => w.on_track[c - 1],
-                (Some(w), 4 | 5) => w.q[c - 4],
-                (Some(w), _) => w.p[c - 6],
-            }),
-            Some(RealSlot::Gangway(j, c)) => Some(o.and_then(|o| o.gangway.get(j)).map_or(0.0, |g| g[c])),
-            Some(RealSlot::Car(i, c)) => Some(match c {
-                0 | 1 => o.and_then(|o| o.accel.get(i)).map_or(0.0, |a| a[c]),
-                _ => o.and_then(|o| o.safety.get(i)).map_or(0.0, |s| match c {
-                    2 => s.q_max,
-                    3 => s.derailment_max,
-                    4 => s.offload_max,
-                    _ => s.overturning_max,
-                }),
-            }),
-            None => None,
+        let value = if vr < vr::TRACK {
+            self.params.real(vr)
+        } else {
+            self.array_real(vr)
         };
         value.ok_or_else(|| no_variable("Real", vr))
     }
 
+    #[inline]
     fn set_real(&mut self, vr: ValueReference, value: f64) -> UnitResult<()> {
-        if let Some(f) = self.params.real_mut(vr) {
-            *f = value;
-            return Ok(());
+        if vr < vr::TRACK {
+            if let Some(f) = self.params.real_mut(vr) {
+                *f = value;
+                return Ok(());
+            }
         }
         if !value.is_finite() {
-            return Err(UnitError::new(format!(
-                "input with value reference {vr}: {value} is not a finite number"
-            )));
+            return Err(not_finite(vr, value));
         }
-        let Some(f) = self.input_field(vr) else {
-            return Err(UnitError::new(format!(
-                "variable with value reference {vr} cannot be set"
-            )));
-        };
-        *f = value;
-        Ok(())
+        match self.input_field(vr) {
+            Some(f) => {
+                *f = value;
+                Ok(())
+            }
+            None => Err(not_settable(vr)),
+        }
     }
 
     fn get_integer(&self, vr: ValueReference) -> UnitResult<i32> {

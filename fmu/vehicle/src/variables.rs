@@ -88,6 +88,7 @@ pub enum RealSlot {
 
 /// The slot of `vr` from its block vr / 100 (base of an array variable) and index vr % 100 (1-based
 /// element), or None.
+#[inline]
 pub fn real_slot(vr: u32) -> Option<RealSlot> {
     const TRACK: u32 = vr::TRACK / 100;
     const TRACK_ACC: u32 = vr::TRACK_ACC / 100;

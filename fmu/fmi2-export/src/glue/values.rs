@@ -71,14 +71,10 @@ pub unsafe fn fmi2_get_real<U: Unit>(
             ..
         } = &mut *inst;
         // Every variable known: the values alone; any failure is reported by the full loop below.
-        let fetched = |(&r, slot): (&u32, &mut f64)| match unit.get_real(r) {
-            Ok(x) if !checked || x.is_finite() => {
-                *slot = x;
-                true
-            }
-            _ => false,
-        };
-        if get_positions.of(model, vrs).is_some() && vrs.iter().zip(out.iter_mut()).all(fetched) {
+        if get_positions.of(model, vrs).is_some()
+            && unit.get_reals(vrs, out).is_ok()
+            && (!checked || out.iter().all(|x| x.is_finite()))
+        {
             return Ok(fmi2OK);
         }
         for (&r, slot) in vrs.iter().zip(out.iter_mut()) {
@@ -185,13 +181,17 @@ pub unsafe fn fmi2_set_real<U: Unit>(
                 check_value(v, &Value::Real(x))?;
             }
         }
+        if inst.unit.set_reals(vrs, values).is_ok() {
+            return Ok(fmi2OK);
+        }
+        // Name the value that failed: set again one by one (the ones before it set as before).
         for (&r, &x) in vrs.iter().zip(values) {
             if let Err(e) = inst.unit.set_real(r, x) {
                 let v = inst.model.lookup(VarType::Real, r)?;
                 return Err(format!("setting '{}' failed: {e}", v.name));
             }
         }
-        Ok(fmi2OK)
+        Err("setting the values failed, and then succeeded one by one".to_string())
     })
 }
 
