@@ -53,14 +53,23 @@ pub struct Outputs {
     pub mid: Vec<[f64; 4]>,
 }
 
-/// Σ_j c_j·x_j over the element's free DOFs (fixed DOFs contribute nothing).
+/// Σ_j c_j·x_j with weights from [`free_weights`] (fixed DOFs contribute nothing).
 #[inline]
-fn interpolate(dofs: &[Option<usize>; 10], weights: &[f64; 10], x: &[f64; 10]) -> f64 {
-    dofs.iter()
-        .zip(weights)
-        .zip(x)
-        .map(|((d, c), x)| d.map_or(0.0, |_| c * x))
-        .sum()
+fn interpolate(weights: &[f64; 10], x: &[f64; 10]) -> f64 {
+    weights.iter().zip(x).map(|(c, x)| c * x).sum()
+}
+
+/// The shape-function weights at (ξ, length) with those of the element's fixed DOFs set to 0.
+fn free_weights(dofs: &[Option<usize>; 10], xi: f64, length: f64) -> PointWeights {
+    let mut w = point_weights(xi, length);
+    for (j, d) in dofs.iter().enumerate() {
+        if d.is_none() {
+            for c in [&mut w.v, &mut w.w, &mut w.rx, &mut w.v_slope, &mut w.w_slope] {
+                c[j] = 0.0;
+            }
+        }
+    }
+    w
 }
 
 /// Where a load acts: its element, the element's 10 equation numbers and the shape-function weights.
@@ -74,10 +83,11 @@ pub(super) struct Placed {
 impl Placed {
     fn at(track: &TrackLine, x: f64) -> Option<Self> {
         let loc = track.locate(x)?;
+        let dofs = track.element_dofs(&loc);
         Some(Self {
             loc,
-            dofs: track.element_dofs(&loc),
-            w: point_weights(loc.xi, loc.length),
+            dofs,
+            w: free_weights(&dofs, loc.xi, loc.length),
         })
     }
 }
@@ -211,14 +221,14 @@ impl Model {
                 continue;
             };
             let dofs = core.fe.track.element_dofs(&loc);
-            let w = point_weights(loc.xi, loc.length);
+            let w = free_weights(&dofs, loc.xi, loc.length);
             let at = |x: &[f64]| dofs.map(|d| d.map_or(0.0, |d| x[d]));
             let (u, a) = (at(&self.state.u), at(&self.state.a));
             out.mid[s] = [
-                interpolate(&dofs, &w.v, &u),
-                interpolate(&dofs, &w.w, &u),
-                interpolate(&dofs, &w.v, &a),
-                interpolate(&dofs, &w.w, &a),
+                interpolate(&w.v, &u),
+                interpolate(&w.w, &u),
+                interpolate(&w.v, &a),
+                interpolate(&w.w, &a),
             ];
         }
     }
@@ -244,26 +254,23 @@ impl Model {
         let (yt, zt) = (core.track_y, core.track_z);
         // Track point = centroid motion + θx × (0, y_t, z_t): dy = v − z_t·θx, dz = w + y_t·θx.
         let (dv, dw, rx) = (
-            interpolate(dofs, &w.v, &u),
-            interpolate(dofs, &w.w, &u),
-            interpolate(dofs, &w.rx, &u),
+            interpolate(&w.v, &u),
+            interpolate(&w.w, &u),
+            interpolate(&w.rx, &u),
         );
         out.d[k] = [dv - zt * rx, dw + yt * rx, rx];
         let (vv, vw, vr) = (
-            interpolate(dofs, &w.v, &v),
-            interpolate(dofs, &w.w, &v),
-            interpolate(dofs, &w.rx, &v),
+            interpolate(&w.v, &v),
+            interpolate(&w.w, &v),
+            interpolate(&w.rx, &v),
         );
         out.v[k] = [vv - zt * vr, vw + yt * vr, vr];
-        out.slope[k] = [
-            interpolate(dofs, &w.v_slope, &u),
-            interpolate(dofs, &w.w_slope, &u),
-        ];
+        out.slope[k] = [interpolate(&w.v_slope, &u), interpolate(&w.w_slope, &u)];
         let a = self.element_accelerations(loc, dofs);
         let (av, aw, ar) = (
-            interpolate(dofs, &w.v, &a),
-            interpolate(dofs, &w.w, &a),
-            interpolate(dofs, &w.rx, &a),
+            interpolate(&w.v, &a),
+            interpolate(&w.w, &a),
+            interpolate(&w.rx, &a),
         );
         out.a[k] = [av - zt * ar, aw + yt * ar, ar];
     }
