@@ -443,25 +443,34 @@ impl SyntheticLoad {
             return;
         }
         let count = (need + 1 - have) as usize;
-        let per_side = self.channels / 2;
         let start = self.buffer.len();
         self.buffer.resize(start + count * self.channels, 0.0);
-        let mut eta = [0.0; LANES];
-        for row in self.buffer[start..].chunks_exact_mut(self.channels) {
-            self.noise.sample(&mut eta);
-            // Written in place (was a push per value): v = mean + c_0·η_0 + c_1·η_1 + … in that order,
-            // side by side (no division of the channel index per value).
-            for (side, x) in eta.chunks_exact(PROCESSES).enumerate() {
-                let channels = side * per_side..(side + 1) * per_side;
-                let (out, mean) = (&mut row[channels.clone()], &self.mean[channels.clone()]);
-                let coef = &self.coef[channels.start * PROCESSES..channels.end * PROCESSES];
-                for ((out, &mean), c) in out.iter_mut().zip(mean).zip(coef.chunks_exact(PROCESSES)) {
-                    let mut v = mean;
-                    for r in 0..PROCESSES {
-                        v += c[r] * x[r];
-                    }
-                    *out = v;
+        // The processes in blocks (one call per block), then the rows.
+        let mut block = [[0.0; LANES]; 32];
+        for rows in self.buffer[start..].chunks_mut(block.len() * self.channels) {
+            let etas = &mut block[..rows.len() / self.channels];
+            self.noise.fill(etas);
+            for (row, eta) in rows.chunks_exact_mut(self.channels).zip(etas.iter()) {
+                Self::mix(&self.mean, &self.coef, eta, row);
+            }
+        }
+    }
+
+    /// One row from one sample of the processes: per channel v = mean + c_0·η_0 + c_1·η_1 + … in
+    /// that order, side by side (each side's channels with that side's processes).
+    #[inline]
+    fn mix(mean: &[f64], coef: &[f64], eta: &[f64; LANES], row: &mut [f64]) {
+        let per_side = row.len() / 2;
+        for (side, x) in eta.chunks_exact(PROCESSES).enumerate() {
+            let channels = side * per_side..(side + 1) * per_side;
+            let (out, mean) = (&mut row[channels.clone()], &mean[channels.clone()]);
+            let coef = &coef[channels.start * PROCESSES..channels.end * PROCESSES];
+            for ((out, &mean), c) in out.iter_mut().zip(mean).zip(coef.chunks_exact(PROCESSES)) {
+                let mut v = mean;
+                for r in 0..PROCESSES {
+                    v += c[r] * x[r];
                 }
+                *out = v;
             }
         }
     }

@@ -110,9 +110,12 @@ impl NoiseBank {
         };
         // Run past the start-up transient (five time constants of the high-pass edge).
         let warm_up = (5.0 / (2.0 * std::f64::consts::PI * f_low * dt)).ceil() as usize;
-        let mut discard = [0.0; LANES];
-        for _ in 0..warm_up {
-            bank.sample(&mut discard);
+        let mut discard = [[0.0; LANES]; 64];
+        let mut left = warm_up;
+        while left > 0 {
+            let k = left.min(discard.len());
+            bank.fill(&mut discard[..k]);
+            left -= k;
         }
         Ok(bank)
     }
@@ -146,6 +149,77 @@ impl NoiseBank {
             let z = l0 * y + l1 * lx1[l] + l2 * lx2[l] - l3 * ly1[l] - l4 * ly2[l];
             (lx2[l], lx1[l], ly2[l], ly1[l]) = (lx1[l], y, ly1[l], z);
             out[l] = scale * z;
+        }
+    }
+}
+
+impl NoiseBank {
+    /// The next `out.len()` samples of every lane, `out[m][lane]`: those of as many
+    /// [`NoiseBank::sample`] calls, by the same operations per lane (with AVX2 four lanes at a time
+    /// over the whole block, the states in registers).
+    pub fn fill(&mut self, out: &mut [[f64; LANES]]) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2 (checked just above), the only requirement of fill_avx2.
+            unsafe { self.fill_avx2(out) };
+            return;
+        }
+        for row in out {
+            self.sample(row);
+        }
+    }
+
+    /// [`NoiseBank::fill`] compiled for AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn fill_avx2(&mut self, out: &mut [[f64; LANES]]) {
+        for group in 0..LANES / 4 {
+            self.fill_lanes::<4>(4 * group, out);
+        }
+    }
+
+    /// Lanes first … first + W − 1 of the next `out.len()` samples, by `sample`'s operations.
+    #[inline(always)]
+    fn fill_lanes<const W: usize>(&mut self, first: usize, out: &mut [[f64; LANES]]) {
+        let lanes = first..first + W;
+        let take = |a: &[u64; LANES]| -> [u64; W] { std::array::from_fn(|j| a[first + j]) };
+        let takef = |a: &[f64; LANES]| -> [f64; W] { std::array::from_fn(|j| a[first + j]) };
+        let [s0, s1, s2, s3] = &self.rng;
+        let (mut s0, mut s1, mut s2, mut s3) = (take(s0), take(s1), take(s2), take(s3));
+        let [[h0, h1, h2, h3, h4], [l0, l1, l2, l3, l4]] = self.sections;
+        let scale = self.scale;
+        let [[hx1, hx2, hy1, hy2], [lx1, lx2, ly1, ly2]] = &self.state;
+        let (mut hx1, mut hx2, mut hy1, mut hy2) = (takef(hx1), takef(hx2), takef(hy1), takef(hy2));
+        let (mut lx1, mut lx2, mut ly1, mut ly2) = (takef(lx1), takef(lx2), takef(ly1), takef(ly2));
+        for row in out.iter_mut() {
+            let mut z_out = [0.0; W];
+            for l in 0..W {
+                let result = s0[l].wrapping_add(s3[l]).rotate_left(23).wrapping_add(s0[l]);
+                let t = s1[l] << 17;
+                s2[l] ^= s0[l];
+                s3[l] ^= s1[l];
+                s1[l] ^= s2[l];
+                s0[l] ^= s3[l];
+                s2[l] ^= t;
+                s3[l] = s3[l].rotate_left(45);
+                let x = ((1.0 / (1u64 << 53) as f64) * exact_f64(result >> 11) - 0.5) * (2.0 * 3f64.sqrt());
+                let y = h0 * x + h1 * hx1[l] + h2 * hx2[l] - h3 * hy1[l] - h4 * hy2[l];
+                (hx2[l], hx1[l], hy2[l], hy1[l]) = (hx1[l], x, hy1[l], y);
+                let z = l0 * y + l1 * lx1[l] + l2 * lx2[l] - l3 * ly1[l] - l4 * ly2[l];
+                (lx2[l], lx1[l], ly2[l], ly1[l]) = (lx1[l], y, ly1[l], z);
+                z_out[l] = scale * z;
+            }
+            row[lanes.clone()].copy_from_slice(&z_out);
+        }
+        for (a, v) in self.rng.iter_mut().zip([s0, s1, s2, s3]) {
+            a[lanes.clone()].copy_from_slice(&v);
+        }
+        let [[a, b, c, d], [e, f, g, h]] = &mut self.state;
+        for (a, v) in [a, b, c, d, e, f, g, h]
+            .into_iter()
+            .zip([hx1, hx2, hy1, hy2, lx1, lx2, ly1, ly2])
+        {
+            a[lanes.clone()].copy_from_slice(&v);
         }
     }
 }
@@ -189,6 +263,38 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// A block of samples is the samples one by one, to the bit, in blocks of 0 to 70 samples
+    /// (with AVX2 where the CPU has it) and by the lane-group kernel compiled without AVX2.
+    #[test]
+    fn blocks_are_the_samples_one_by_one_to_the_bit() {
+        let seeds: [u64; LANES] = std::array::from_fn(|l| 0x1234_5678 ^ ((l as u64) << 20));
+        let mut one = NoiseBank::new(1.0, 80.0, 5e-5, seeds).unwrap();
+        let (mut block, mut by2, mut by4) = (one.clone(), one.clone(), one.clone());
+        let mut out = vec![[0.0; LANES]; 70];
+        let mut want = [0.0; LANES];
+        for n in 0..400 {
+            let out = &mut out[..n % 71];
+            block.fill(out);
+            let mut portable = out.to_vec();
+            for g in 0..LANES / 2 {
+                by2.fill_lanes::<2>(2 * g, &mut portable);
+            }
+            assert_eq!(portable, out, "lane pairs");
+            for g in 0..LANES / 4 {
+                by4.fill_lanes::<4>(4 * g, &mut portable);
+            }
+            assert_eq!(portable, out, "lane quadruples");
+            for row in out.iter() {
+                one.sample(&mut want);
+                for l in 0..LANES {
+                    assert_eq!(row[l].to_bits(), want[l].to_bits(), "block {n}, lane {l}");
+                }
+            }
+        }
+        assert_eq!(block, one);
+        assert_eq!((by2 == one, by4 == one), (true, true));
     }
 
     #[test]
