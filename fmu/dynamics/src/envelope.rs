@@ -75,21 +75,29 @@ impl EnvelopeCholesky {
     /// Solve A·x = f in place (x overwrites f): L·y = f, then Lᵀ·x = y.
     pub fn solve_in_place(&self, f: &mut [f64]) {
         let n = self.n();
-        for i in 0..n {
-            let (j0, row) = (self.first[i], &self.data[self.start[i]..self.start[i + 1]]);
+        let f = &mut f[..n];
+        // Row i of L, its entries left of the diagonal and the diagonal; rows are stored in order.
+        let mut rows = self.data.as_slice();
+        for (i, w) in self.start.windows(2).enumerate() {
+            let (row, rest) = rows.split_at(w[1] - w[0]);
+            rows = rest;
             let (off, diag) = row.split_at(row.len() - 1);
-            let mut s = f[i];
-            for (r, y) in off.iter().zip(&f[j0..i]) {
+            let (y, fi) = f.split_at_mut(i);
+            let mut s = fi[0];
+            for (r, y) in off.iter().zip(&y[i - off.len()..]) {
                 s -= r * y;
             }
-            f[i] = s / diag[0];
+            fi[0] = s / diag[0];
         }
-        for i in (0..n).rev() {
-            let (j0, row) = (self.first[i], &self.data[self.start[i]..self.start[i + 1]]);
+        let mut rows = self.data.as_slice();
+        for (i, w) in self.start.windows(2).enumerate().rev() {
+            let (rest, row) = rows.split_at(rows.len() - (w[1] - w[0]));
+            rows = rest;
             let (off, diag) = row.split_at(row.len() - 1);
-            let xi = f[i] / diag[0];
-            f[i] = xi;
-            for (r, y) in off.iter().zip(&mut f[j0..i]) {
+            let (y, fi) = f.split_at_mut(i);
+            let xi = fi[0] / diag[0];
+            fi[0] = xi;
+            for (r, y) in off.iter().zip(&mut y[i - off.len()..]) {
                 *y -= r * xi;
             }
         }
