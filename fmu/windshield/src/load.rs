@@ -304,10 +304,11 @@ pub struct SyntheticLoad {
     dt: f64,
     /// Channels of both sides.
     channels: usize,
-    /// Mean channel values.
-    mean: Vec<f64>,
-    /// Channel × process coefficients, row-major (each side's channels use that side's processes).
-    coef: Vec<f64>,
+    /// Mean channel values per side, zero beyond the channels.
+    mean: [[f64; MIX_WIDTH]; 2],
+    /// Per side and process that process's coefficient in each channel of the side (each side's
+    /// channels use that side's processes), zero beyond the channels.
+    coef: [[[f64; MIX_WIDTH]; PROCESSES]; 2],
     /// Per side: 1 common + SYNTHETIC_BANDS processes (`dynamics::noise::BandLimitedNoise`'s).
     noise: NoiseBank,
     /// Grid index of the first sample kept.
@@ -318,6 +319,8 @@ pub struct SyntheticLoad {
 }
 
 const PROCESSES: usize = 1 + SYNTHETIC_BANDS;
+/// Most channels per side (MAX_MODES + 1 = 13 modes and reaction, rounded up to whole vectors).
+const MIX_WIDTH: usize = 16;
 const _: () = assert!(LANES == 2 * PROCESSES);
 
 /// A [`SyntheticLoad`]'s samples with the bookkeeping of [`SyntheticLoad::bracket`] done once.
@@ -391,9 +394,16 @@ impl SyntheticLoad {
         surface: Surface,
     ) -> Result<Self, String> {
         let nc = proj.channels();
+        if nc > MIX_WIDTH {
+            return Err(format!(
+                "the synthetic load takes at most {} modes, got {}",
+                MIX_WIDTH - 1,
+                proj.n_modes
+            ));
+        }
         let intensity = spec.scale * position_factor(spec.position);
-        let mut mean = vec![0.0; 2 * nc];
-        let mut coef = vec![0.0; 2 * nc * PROCESSES];
+        let mut mean = [[0.0; MIX_WIDTH]; 2];
+        let mut coef = [[[0.0; MIX_WIDTH]; PROCESSES]; 2];
         let w = std::f64::consts::FRAC_1_SQRT_2;
         for si in 0..2 {
             for (k, p) in data.points.iter().enumerate() {
@@ -403,10 +413,9 @@ impl SyntheticLoad {
                 let f_mean = -p.area * cp_mean(eta);
                 let f_fluct = -p.area * cp_rms(eta) * intensity;
                 for (c, row) in proj.rows.iter().enumerate() {
-                    let ch = si * nc + c;
-                    mean[ch] += row[k] * f_mean;
-                    coef[ch * PROCESSES] += row[k] * f_fluct * w;
-                    coef[ch * PROCESSES + 1 + band] += row[k] * f_fluct * w;
+                    mean[si][c] += row[k] * f_mean;
+                    coef[si][0][c] += row[k] * f_fluct * w;
+                    coef[si][1 + band][c] += row[k] * f_fluct * w;
                 }
             }
         }
@@ -445,32 +454,76 @@ impl SyntheticLoad {
         let count = (need + 1 - have) as usize;
         let start = self.buffer.len();
         self.buffer.resize(start + count * self.channels, 0.0);
-        // The processes in blocks (one call per block), then the rows.
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2 (checked just above), the only requirement of rows_avx2.
+            unsafe { self.rows_avx2(start) };
+            return;
+        }
+        self.rows(start);
+    }
+
+    /// [`SyntheticLoad::rows`] compiled for AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn rows_avx2(&mut self, start: usize) {
+        self.rows(start);
+    }
+
+    /// The rows of the buffer from `start` on: the processes in blocks (one call per block), then
+    /// each row by [`SyntheticLoad::mix`] at the narrowest width holding a side's channels.
+    #[inline(always)]
+    fn rows(&mut self, start: usize) {
+        let nc = self.channels;
         let mut block = [[0.0; LANES]; 32];
-        for rows in self.buffer[start..].chunks_mut(block.len() * self.channels) {
-            let etas = &mut block[..rows.len() / self.channels];
+        for rows in self.buffer[start..].chunks_mut(block.len() * nc) {
+            let etas = &mut block[..rows.len() / nc];
             self.noise.fill(etas);
-            for (row, eta) in rows.chunks_exact_mut(self.channels).zip(etas.iter()) {
-                Self::mix(&self.mean, &self.coef, eta, row);
+            match nc / 2 {
+                0..=4 => Self::mix_rows::<4>(&self.mean, &self.coef, etas, rows),
+                5..=8 => Self::mix_rows::<8>(&self.mean, &self.coef, etas, rows),
+                _ => Self::mix_rows::<MIX_WIDTH>(&self.mean, &self.coef, etas, rows),
             }
         }
     }
 
+    /// [`SyntheticLoad::mix`] for every row of `rows` with its sample of the processes.
+    #[inline(always)]
+    fn mix_rows<const W: usize>(
+        mean: &[[f64; MIX_WIDTH]; 2],
+        coef: &[[[f64; MIX_WIDTH]; PROCESSES]; 2],
+        etas: &[[f64; LANES]],
+        rows: &mut [f64],
+    ) {
+        let nc = rows.len() / etas.len().max(1);
+        for (row, eta) in rows.chunks_exact_mut(nc.max(1)).zip(etas) {
+            Self::mix::<W>(mean, coef, eta, row);
+        }
+    }
+
     /// One row from one sample of the processes: per channel v = mean + c_0·η_0 + c_1·η_1 + … in
-    /// that order, side by side (each side's channels with that side's processes).
-    #[inline]
-    fn mix(mean: &[f64], coef: &[f64], eta: &[f64; LANES], row: &mut [f64]) {
-        let per_side = row.len() / 2;
-        for (side, x) in eta.chunks_exact(PROCESSES).enumerate() {
-            let channels = side * per_side..(side + 1) * per_side;
-            let (out, mean) = (&mut row[channels.clone()], &mean[channels.clone()]);
-            let coef = &coef[channels.start * PROCESSES..channels.end * PROCESSES];
-            for ((out, &mean), c) in out.iter_mut().zip(mean).zip(coef.chunks_exact(PROCESSES)) {
-                let mut v = mean;
-                for r in 0..PROCESSES {
-                    v += c[r] * x[r];
+    /// that order (each side's channels with that side's processes), W channels of a side at once.
+    #[inline(always)]
+    fn mix<const W: usize>(
+        mean: &[[f64; MIX_WIDTH]; 2],
+        coef: &[[[f64; MIX_WIDTH]; PROCESSES]; 2],
+        eta: &[f64; LANES],
+        row: &mut [f64],
+    ) {
+        let per_side = (row.len() / 2).min(W);
+        for (side, (out, x)) in row
+            .chunks_exact_mut(per_side.max(1))
+            .zip(eta.chunks_exact(PROCESSES))
+            .enumerate()
+        {
+            let mut v: [f64; W] = std::array::from_fn(|c| mean[side][c]);
+            for (c, &x) in coef[side].iter().zip(x) {
+                for j in 0..W {
+                    v[j] += c[j] * x;
                 }
-                *out = v;
+            }
+            for (o, v) in out.iter_mut().zip(v) {
+                *o = v;
             }
         }
     }
@@ -694,6 +747,60 @@ mod tests {
             count += 1;
         }
         assert_eq!(count, 120_000);
+    }
+
+    /// The rows are the previous algorithm's (coefficients per channel and process built point by
+    /// point, each channel summed mean + c_0·η_0 + … + c_5·η_5 from the same process samples), to
+    /// the bit, for 1, 3, 6 and 12 modes, at both gangway intensities.
+    #[test]
+    fn rows_are_the_channel_sums_of_the_processes_to_the_bit() {
+        let data = default_data();
+        for (n, position) in [(1, 1), (3, 2), (6, 1), (6, 3), (12, 2)] {
+            let n = n.min(data.modes.len());
+            let proj = Projection::new(&data, n, surface().width);
+            let spec = SyntheticSpec {
+                dt: 5e-5,
+                seed: 11,
+                position,
+                scale: 1.0,
+                t0: 0.0,
+            };
+            let mut s = SyntheticLoad::new(spec, &data, &proj, surface()).unwrap();
+            let mut noise = s.noise.clone();
+            // The previous construction and sum.
+            let nc = proj.channels();
+            let intensity = position_factor(position);
+            let (mut mean, mut coef) = (vec![0.0; 2 * nc], vec![0.0; 2 * nc * PROCESSES]);
+            let w = std::f64::consts::FRAC_1_SQRT_2;
+            for si in 0..2 {
+                for (k, p) in data.points.iter().enumerate() {
+                    let eta = (p.h / surface().height).clamp(0.0, 1.0);
+                    let band = ((eta * SYNTHETIC_BANDS as f64) as usize).min(SYNTHETIC_BANDS - 1);
+                    let (f_mean, f_fluct) = (-p.area * cp_mean(eta), -p.area * cp_rms(eta) * intensity);
+                    for (c, row) in proj.rows.iter().enumerate() {
+                        let ch = si * nc + c;
+                        mean[ch] += row[k] * f_mean;
+                        coef[ch * PROCESSES] += row[k] * f_fluct * w;
+                        coef[ch * PROCESSES + 1 + band] += row[k] * f_fluct * w;
+                    }
+                }
+            }
+            s.ensure(0.1);
+            let mut x = [0.0; LANES];
+            for j in 0..s.samples() as usize {
+                noise.sample(&mut x);
+                let row = &s.buffer[s.offset + j * 2 * nc..][..2 * nc];
+                for ch in 0..2 * nc {
+                    let side = ch / nc;
+                    let mut v = mean[ch];
+                    for r in 0..PROCESSES {
+                        v += coef[ch * PROCESSES + r] * x[side * PROCESSES + r];
+                    }
+                    assert_eq!(row[ch].to_bits(), v.to_bits(), "n {n}, sample {j}, channel {ch}");
+                }
+            }
+            assert_eq!(s.samples(), 2003);
+        }
     }
 
     #[test]
