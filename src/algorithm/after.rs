@@ -9,14 +9,16 @@
 //! still sees that unit's value of the last step, as it does in order). Without an after → after
 //! connection the whole order is one stage; a chain of them falls back to stepping one by one.
 //!
-//! A stage with several units steps them on `threads` threads: the caller takes the first share and
-//! a pool kept for the run the others (each instance is used by one thread at a time, as FMI 2.0
-//! allows for different instances). The observed values are read afterwards on the caller in order,
-//! and the error of the first failing unit in order is returned, as stepping in order would: units
-//! after it have then stepped too, but their values are not read (they keep those of the last step).
+//! A stage with several units steps them on `threads` threads: the caller and the threads of a pool
+//! kept for the run take its units one at a time until none is left (so a thread the machine starts
+//! late delays no one else's share; each instance is used by one thread at a time, as FMI 2.0 allows
+//! for different instances). The observed values are read afterwards on the caller in order, and the
+//! error of the first failing unit in order is returned, as stepping in order would: the units after it
+//! have then stepped too, but keep the values of the last step (they are not read).
 
 use std::ops::Range;
-use std::sync::Arc;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex, PoisonError};
 
 use crate::fmi2::Fmi2Error;
 
@@ -116,40 +118,51 @@ impl After {
         for &u in units {
             coupled.gather(u);
         }
-        let mut slots: Vec<(usize, &mut Slot)> = coupled
+        let work: Vec<Mutex<Task<'_>>> = coupled
             .slots
             .iter_mut()
             .enumerate()
             .filter(|(u, _)| self.stage_of.get(*u) == Some(&mark))
+            .map(|(unit, slot)| {
+                Mutex::new(Task {
+                    unit,
+                    slot,
+                    failed: None,
+                })
+            })
             .collect();
-        let chunk = slots.len().div_ceil(self.threads);
-        let mut failed: Vec<Option<(usize, Fmi2Error)>> = Vec::new();
-        failed.resize_with(slots.len().div_ceil(chunk), || None);
+        let next = AtomicUsize::new(0);
+        let take = || {
+            while let Some(task) = work.get(next.fetch_add(1, Ordering::Relaxed)) {
+                let mut task = task.lock().unwrap_or_else(PoisonError::into_inner);
+                task.failed = task.slot.write_and_step(t, h, true).err();
+            }
+        };
         pool.in_place_scope(|scope| {
-            let mut parts = slots.chunks_mut(chunk).zip(failed.iter_mut());
-            let first = parts.next();
-            for (part, out) in parts {
-                scope.spawn(move |_| *out = step_part(part, t, h));
+            for _ in 1..self.threads.min(work.len()) {
+                scope.spawn(|_| take());
             }
-            if let Some((part, out)) = first {
-                *out = step_part(part, t, h);
-            }
+            take();
         });
-        drop(slots);
+        let mut done: Vec<Task<'_>> = work
+            .into_iter()
+            .map(|m| m.into_inner().unwrap_or_else(PoisonError::into_inner))
+            .collect();
         for &u in units {
-            if let Some(e) = failed.iter_mut().find_map(|f| f.take_if(|(v, _)| *v == u)) {
-                return Err(RunError::unit(t, e.1));
+            if let Some(task) = done.iter_mut().find(|task| task.unit == u) {
+                if let Some(e) = task.failed.take() {
+                    return Err(RunError::unit(t, e));
+                }
+                task.slot.read_observed().map_err(|e| RunError::unit(t, e))?;
             }
-            coupled.slots[u]
-                .read_observed()
-                .map_err(|e| RunError::unit(t, e))?;
         }
         Ok(())
     }
 }
 
-/// Writes the inputs of and steps each unit of `part` in turn; the first failure, if any.
-fn step_part(part: &mut [(usize, &mut Slot)], t: f64, h: f64) -> Option<(usize, Fmi2Error)> {
-    part.iter_mut()
-        .find_map(|(u, slot)| slot.write_and_step(t, h, true).err().map(|e| (*u, e)))
+/// One unit of a stage stepped in parallel, and how its step failed.
+struct Task<'a> {
+    unit: usize,
+    slot: &'a mut Slot,
+    failed: Option<Fmi2Error>,
 }

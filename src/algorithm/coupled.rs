@@ -113,6 +113,11 @@ impl Ports {
         Ok(())
     }
 
+    /// Whether every Real value is finite (a pass without branches, before [`Ports::non_finite`]).
+    pub fn all_finite(&self) -> bool {
+        self.reals.iter().fold(true, |all, v| all & v.is_finite())
+    }
+
     /// Every Real value that is NaN or infinite: (value reference, value).
     pub fn non_finite(&self) -> impl Iterator<Item = (u32, f64)> + '_ {
         self.real
@@ -286,6 +291,9 @@ impl Coupled {
     pub fn non_finite(&self) -> Vec<(usize, String, f64)> {
         let mut found = Vec::new();
         for (u, slot) in self.slots.iter().enumerate() {
+            if slot.observed.all_finite() {
+                continue;
+            }
             for (vr, v) in slot.observed.non_finite() {
                 let name = slot
                     .instance
@@ -369,6 +377,15 @@ impl Coupled {
             let i = &r.incoming;
             i.arrive(self.slots[i.from_unit].observed.get(i.base, i.from_slot))
         }));
+    }
+
+    /// [`Coupled::gather`] along the given routes only.
+    pub fn gather_routes(&mut self, routes: &[Route]) {
+        for r in routes {
+            let i = &r.incoming;
+            let value = i.arrive(self.slots[i.from_unit].observed.get(i.base, i.from_slot));
+            self.slots[r.to_unit].inputs.set(i.base, i.to_slot, value);
+        }
     }
 
     /// [`Coupled::set_incoming`] of every route to the value at the same position.

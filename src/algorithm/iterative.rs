@@ -107,7 +107,7 @@ pub struct Iterative {
     /// Per member (in sweep order), the range of its iterated connections in `iterated`.
     spans: Vec<Range<usize>>,
     /// Per unit, its connections that are not iterated (gathered before each of its steps).
-    plain: Vec<Vec<usize>>,
+    plain: Vec<Vec<Route>>,
     /// The iterated units, in sweep order.
     members: Vec<usize>,
     /// The units stepped once after the group, in order (set up in `prepare`).
@@ -194,7 +194,7 @@ impl Iterative {
         }
         for (&u, span) in self.members.iter().zip(&self.spans) {
             if o.gauss_seidel {
-                coupled.gather_some(u, &self.plain[u]);
+                coupled.gather_routes(&self.plain[u]);
             }
             let span = span.clone();
             coupled.set_routes(&self.routes[span.clone()], &self.guess[span]);
@@ -334,6 +334,7 @@ impl Algorithm for Iterative {
             .map(|u| {
                 (0..coupled.incoming(u))
                     .filter(|&k| !iterated.contains(&(u, k)))
+                    .map(|k| coupled.route(u, k))
                     .collect()
             })
             .collect();
