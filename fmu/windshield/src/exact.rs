@@ -13,8 +13,8 @@ use serde::{Deserialize, Serialize};
 use crate::forcing::Forcing;
 use crate::variables::MAX_MODES;
 
-/// Lanes: the load channels of both parts.
-const LANES: usize = 2 * (MAX_MODES + 1);
+/// Lanes: the load channels of both parts (2·(MAX_MODES + 1) = 26), rounded up to whole vectors.
+const LANES: usize = 28;
 
 /// One value per load channel of both parts.
 type Lanes = [f64; LANES];
@@ -57,13 +57,13 @@ impl ExactLanes {
         Self { h, k }
     }
 
-    /// Advance the first `lanes` lanes of (y, v) by h under loads varying linearly from f0 to
-    /// f1(l); f0 becomes f1.
-    #[inline]
-    fn step(&self, lanes: usize, y: &mut Lanes, v: &mut Lanes, f0: &mut Lanes, f1: impl Fn(usize) -> f64) {
+    /// Advance the first L lanes of (y, v) by h under loads varying linearly from f0 to f1; f0
+    /// becomes f1.
+    #[inline(always)]
+    fn step<const L: usize>(&self, y: &mut Lanes, v: &mut Lanes, f0: &mut Lanes, f1: &Lanes) {
         let [p11, p12, p21, p22, c0, c1, d0, d1] = &self.k;
-        for l in 0..lanes.min(LANES) {
-            let (yl, vl, g0, g1) = (y[l], v[l], f0[l], f1(l));
+        for l in 0..L.min(LANES) {
+            let (yl, vl, g0, g1) = (y[l], v[l], f0[l], f1[l]);
             y[l] = p11[l] * yl + p12[l] * vl + c0[l] * g0 + c1[l] * g1;
             v[l] = p21[l] * yl + p22[l] * vl + d0[l] * g0 + d1[l] * g1;
             f0[l] = g1;
@@ -92,8 +92,6 @@ fn lanes_for<'a>(cache: &'a mut Vec<ExactLanes>, osc: &[Oscillator], h: f64) -> 
 struct Walk<'a> {
     cache: &'a mut Vec<ExactLanes>,
     osc: &'a [Oscillator],
-    /// Lanes in use, 2·(n + 1).
-    lanes: usize,
     y: Lanes,
     v: Lanes,
     /// Loads at `tau`.
@@ -103,19 +101,17 @@ struct Walk<'a> {
 }
 
 impl Walk<'_> {
-    /// One exact step from tau to `to` with the loads f0 → f1(lane) (skipped when shorter than
-    /// round-off).
-    #[inline]
-    fn advance(&mut self, to: f64, f1: impl Fn(usize) -> f64) {
+    /// One exact step of the first L lanes from tau to `to` with the loads f0 → f1 (skipped when
+    /// shorter than round-off).
+    #[inline(always)]
+    fn advance<const L: usize>(&mut self, to: f64, f1: &Lanes) {
         let h = to - self.tau;
         if h > 1e-12 * to.abs().max(1.0) {
             let bank = lanes_for(self.cache, self.osc, h);
-            bank.step(self.lanes, &mut self.y, &mut self.v, &mut self.f0, f1);
+            bank.step::<L>(&mut self.y, &mut self.v, &mut self.f0, f1);
             self.steps += 1;
         } else {
-            for (l, f) in self.f0[..self.lanes].iter_mut().enumerate() {
-                *f = f1(l);
-            }
+            self.f0 = *f1;
         }
         self.tau = to;
     }
@@ -131,13 +127,46 @@ pub(crate) fn advance(
     t: f64,
     t_end: f64,
 ) -> u64 {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has AVX2 (checked just above), the only requirement of advance_avx2.
+        return unsafe { advance_avx2(cache, forcing, x, t, t_end) };
+    }
+    advance_lanes(cache, forcing, x, t, t_end)
+}
+
+/// [`advance`] compiled for AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn advance_avx2(cache: &mut Vec<ExactLanes>, forcing: &Forcing, x: &mut [f64], t: f64, t_end: f64) -> u64 {
+    advance_lanes(cache, forcing, x, t, t_end)
+}
+
+/// [`advance`] with the recurrence over 16 lanes (up to 7 modes) or all.
+#[inline(always)]
+fn advance_lanes(cache: &mut Vec<ExactLanes>, forcing: &Forcing, x: &mut [f64], t: f64, t_end: f64) -> u64 {
+    if 2 * (forcing.osc.len() + 1) <= 16 {
+        walk::<16>(cache, forcing, x, t, t_end)
+    } else {
+        walk::<LANES>(cache, forcing, x, t, t_end)
+    }
+}
+
+/// [`advance`] stepping the first L lanes.
+#[inline(always)]
+fn walk<const L: usize>(
+    cache: &mut Vec<ExactLanes>,
+    forcing: &Forcing,
+    x: &mut [f64],
+    t: f64,
+    t_end: f64,
+) -> u64 {
     let osc = forcing.osc;
     let n = osc.len().min(MAX_MODES);
     let nc = n + 1;
     let mut walk = Walk {
         cache,
         osc,
-        lanes: 2 * nc,
         y: [0.0; LANES],
         v: [0.0; LANES],
         f0: [0.0; LANES],
@@ -151,18 +180,24 @@ pub(crate) fn advance(
     let mut all = [0.0; LANES];
     forcing.loads(t, &mut all[..2 * nc]);
     walk.f0 = all;
-    let (held, q_dyn) = (forcing.held, forcing.q_dyn);
+    let m = 2 * nc;
+    let (held, q_dyn) = (&forcing.held[..m], forcing.q_dyn);
+    let mut f1 = [0.0; LANES];
     // Walk the samples of the one time-varying source directly; merge breakpoints when both.
     match (forcing.synthetic, forcing.file) {
         (Some(syn), None) => {
             for (ts, row) in syn.samples_between(t, t_end) {
-                let (held, row) = (&held[..2 * nc], &row[..2 * nc]);
-                walk.advance(ts, |c| held[c] + q_dyn * row[c]);
+                for ((f, h), r) in f1[..m].iter_mut().zip(held).zip(row) {
+                    *f = h + q_dyn * r;
+                }
+                walk.advance::<L>(ts, &f1);
             }
         }
         (None, Some(file)) => file.for_each_sample(t, t_end, |ts, row| {
-            let (held, row) = (&held[..2 * nc], &row[..2 * nc]);
-            walk.advance(ts, |c| held[c] + row[c]);
+            for ((f, h), r) in f1[..m].iter_mut().zip(held).zip(row) {
+                *f = h + r;
+            }
+            walk.advance::<L>(ts, &f1);
         }),
         (syn, file) => loop {
             let tau = walk.tau;
@@ -172,12 +207,12 @@ pub(crate) fn advance(
             if next >= t_end {
                 break;
             }
-            forcing.loads(next, &mut all[..2 * nc]);
-            walk.advance(next, |c| all[c]);
+            forcing.loads(next, &mut all[..m]);
+            walk.advance::<L>(next, &all);
         },
     }
-    forcing.loads(t_end, &mut all[..2 * nc]);
-    walk.advance(t_end, |c| all[c]);
+    forcing.loads(t_end, &mut all[..m]);
+    walk.advance::<L>(t_end, &all);
     for (side, xs) in x.chunks_exact_mut((2 * n).max(1)).take(2).enumerate() {
         xs[..n].copy_from_slice(&walk.y[side * nc..side * nc + n]);
         xs[n..].copy_from_slice(&walk.v[side * nc..side * nc + n]);
@@ -233,7 +268,7 @@ mod tests {
                         bank.step(wy, wv, &f0[s.clone()], &f1[s]);
                     }
                     let mut f = f0;
-                    lanes.step(2 * nc, &mut y, &mut v, &mut f, |l| f1[l]);
+                    lanes.step::<LANES>(&mut y, &mut v, &mut f, &f1);
                     assert_eq!(f, f1);
                     for (side, (wy, wv)) in want.iter().enumerate() {
                         for i in 0..n {
@@ -255,8 +290,13 @@ mod tests {
     /// steps of 1 ms and of 0.37 ms with the held constants changing every step.
     #[test]
     fn the_walk_is_the_per_sample_exact_bank_steps_to_the_bit() {
+        for n in [6, 9] {
+            walk_against_the_exact_bank(n);
+        }
+    }
+
+    fn walk_against_the_exact_bank(n: usize) {
         let data = default_data();
-        let n = 6;
         let nc = n + 1;
         let proj = Projection::new(&data, n, DEFAULT_LAYOUT.width);
         let surface = Surface {
@@ -274,6 +314,7 @@ mod tests {
         for h_comm in [1e-3, 3.7e-4] {
             let mut s = SyntheticLoad::new(spec, &data, &proj, surface).unwrap();
             let (mut x, mut x_ref) = (vec![0.0; 4 * n], vec![0.0; 4 * n]);
+            let (mut x_portable, mut cache_portable) = (x.clone(), Vec::new());
             let (mut cache, mut banks) = (Vec::new(), Vec::<ExactBank>::new());
             let mut t = 0.0;
             for m in 0..300 {
@@ -289,6 +330,9 @@ mod tests {
                     file: None,
                 };
                 let steps = advance(&mut cache, &forcing, &mut x, t, t_end);
+                // Compiled without AVX2 (what `advance` runs on a CPU without it).
+                advance_lanes(&mut cache_portable, &forcing, &mut x_portable, t, t_end);
+                assert_eq!(x_portable, x);
                 // The previous algorithm.
                 let (mut f0, mut f1) = (vec![0.0; 2 * nc], vec![0.0; 2 * nc]);
                 let mut tau = t;
