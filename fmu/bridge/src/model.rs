@@ -168,8 +168,8 @@ impl Model {
                     .map_err(|e| err(format!("stiffness matrix: {e}")))?;
             (None, Some(f))
         };
-        let wind = deck_wind(p, &fe.track).map_err(err)?;
         let gauss = gauss_points(&fe.track);
+        let wind = deck_wind(p, &fe.track, &gauss).map_err(err)?;
         let midspans = (0..fe.track.spans.len())
             .map(|s| fe.track.midspan(s).and_then(|x| fe.track.locate(x)))
             .collect();

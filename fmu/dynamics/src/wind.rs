@@ -228,6 +228,22 @@ fn station_rng(seed: u64, station: usize, c: u64) -> Xoshiro256PlusPlus {
     Xoshiro256PlusPlus::seed_from_u64(mix)
 }
 
+/// A position among a field's stations: the neighbours j, j2 and the fraction fx between them.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct StationPoint {
+    j: usize,
+    j2: usize,
+    fx: f64,
+}
+
+/// A time among a field's samples: the neighbours p, q (periodic) and the fraction ft between them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TimePoint {
+    p: usize,
+    q: usize,
+    ft: f64,
+}
+
 impl WindField {
     /// Generate the stations covering [x_from, x_to] (x_from ≥ x_start).
     pub fn generate(spec: &WindSpec, x_from: f64, x_to: f64) -> Result<Self, String> {
@@ -324,19 +340,41 @@ impl WindField {
 
     /// (u, w) at (x, t), m/s: bilinear in x and t, periodic in t, clamped to the stored stations in x.
     pub fn sample(&self, x: f64, t: f64) -> (f64, f64) {
+        self.sample_at(&self.station_point(x), &self.time_point(t))
+    }
+
+    /// Where x lies among the stored stations (clamped to them).
+    pub fn station_point(&self, x: f64) -> StationPoint {
         let (x0, _) = self.range();
         let sx = ((x - x0) / self.spec.dx).clamp(0.0, (self.stations - 1) as f64);
         let j = (sx.floor() as usize).min(self.stations.saturating_sub(2));
         let fx = if self.stations > 1 { sx - j as f64 } else { 0.0 };
+        StationPoint {
+            j,
+            j2: (j + 1).min(self.stations - 1),
+            fx,
+        }
+    }
+
+    /// Where t lies among the samples of one period.
+    pub fn time_point(&self, t: f64) -> TimePoint {
         let st = (t / self.spec.dt()).rem_euclid(self.samples as f64);
         let p = (st.floor() as usize).min(self.samples - 1);
-        let ft = st - p as f64;
-        let q = (p + 1) % self.samples;
+        TimePoint {
+            p,
+            q: (p + 1) % self.samples,
+            ft: st - p as f64,
+        }
+    }
+
+    /// (u, w) at a station point and a time point (many points at one time: the time part once).
+    pub fn sample_at(&self, s: &StationPoint, tp: &TimePoint) -> (f64, f64) {
+        let TimePoint { p, q, ft } = *tp;
         let at = |data: &[f32], station: usize| {
             let base = station * self.samples;
             (1.0 - ft) * data[base + p] as f64 + ft * data[base + q] as f64
         };
-        let j2 = (j + 1).min(self.stations - 1);
+        let (j, j2, fx) = (s.j, s.j2, s.fx);
         let u = (1.0 - fx) * at(&self.u, j) + fx * at(&self.u, j2);
         let w = (1.0 - fx) * at(&self.w, j) + fx * at(&self.w, j2);
         (u, w)
@@ -410,6 +448,47 @@ mod tests {
                 i += xn.0 * a.sin() + xn.1 * a.cos();
             }
             assert!((yk.0 - r).abs() < 1e-9 && (yk.1 - i).abs() < 1e-9);
+        }
+    }
+
+    /// Sampling is bilinear between the stored station series (hand interpolation of the stored
+    /// samples at a station, between stations, past the last station and across the period), and
+    /// a station point reused at several times samples as a fresh one.
+    #[test]
+    fn samples_interpolate_the_stored_series_bilinearly() {
+        let s = spec(3);
+        let field = WindField::generate(&s, 0.0, 60.0).unwrap();
+        let (x0, x1) = field.range();
+        let (dt, m) = (s.dt(), field.samples);
+        let series = |i: usize, p: usize| {
+            let (u, w) = field.station_series(i).unwrap();
+            (f64::from(u[p % m]), f64::from(w[p % m]))
+        };
+        let lerp = |a: (f64, f64), b: (f64, f64), f: f64| (a.0 + f * (b.0 - a.0), a.1 + f * (b.1 - a.1));
+        for (x, t) in [
+            (x0 + 2.0 * s.dx, 7.0 * dt),
+            (x0 + 2.25 * s.dx, 7.5 * dt),
+            (x1 + 30.0, (m as f64 - 0.5) * dt),
+        ] {
+            let sx = ((x - x0) / s.dx).min((field.stations - 1) as f64);
+            let j = (sx.floor() as usize).min(field.stations - 2);
+            let (fx, st) = (sx - j as f64, (t / dt) % m as f64);
+            let (p, ft) = (st.floor() as usize, st - st.floor());
+            let at = |i| lerp(series(i, p), series(i, p + 1), ft);
+            let want = lerp(at(j), at(j + 1), fx);
+            let got = field.sample(x, t);
+            let scale = want.0.abs().max(want.1.abs()).max(1e-3);
+            assert!(
+                (got.0 - want.0).abs() < 1e-12 * scale && (got.1 - want.1).abs() < 1e-12 * scale,
+                "{x} {t}"
+            );
+        }
+        let point = field.station_point(x0 + 3.4 * s.dx);
+        for t in [0.3, 5.0, 123.4] {
+            assert_eq!(
+                field.sample_at(&point, &field.time_point(t)),
+                field.sample(x0 + 3.4 * s.dx, t)
+            );
         }
     }
 

@@ -164,14 +164,15 @@ impl Model {
         let core = &self.core;
         let wind = core.wind.as_ref()?;
         Some(core.wind_memo.get(t, || {
+            let at = wind.field.as_ref().map(|field| (field, field.time_point(t)));
             let loads: Vec<[f64; 3]> = core
                 .gauss
                 .iter()
-                .map(|g| {
-                    let (u, w) = wind
-                        .field
+                .enumerate()
+                .map(|(i, g)| {
+                    let (u, w) = at
                         .as_ref()
-                        .map_or((0.0, 0.0), |field| field.sample(g.x, t));
+                        .map_or((0.0, 0.0), |(field, tp)| field.sample_at(&wind.stations[i], tp));
                     let [qy, qz, mx] = wind.per_length(u, w);
                     [g.weight * qy, g.weight * qz, g.weight * mx]
                 })

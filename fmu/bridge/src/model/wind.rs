@@ -4,7 +4,7 @@
 use std::sync::Arc;
 
 use dynamics::beam::point_weights;
-use dynamics::wind::WindField;
+use dynamics::wind::{StationPoint, WindField};
 use serde::{Deserialize, Serialize};
 
 use super::memo::LastValue;
@@ -22,6 +22,8 @@ pub struct DeckWind {
     pub(super) w_coef: [f64; 3],
     /// The fluctuating field, if buffeting is on.
     pub(super) field: Option<WindField>,
+    /// Where each Gauss point of the deck lies among the field's stations (empty without field).
+    pub(super) stations: Vec<StationPoint>,
 }
 
 impl DeckWind {
@@ -35,7 +37,11 @@ impl DeckWind {
 
 /// Steady deck loads per length: seed Table 2 (with barrier) or derived from Table 1 (without),
 /// scaled by (U/U_ref)²; buffeting coefficients; the wind field over the deck.
-pub(super) fn deck_wind(p: &Parameters, track: &TrackLine) -> Result<Option<DeckWind>, String> {
+pub(super) fn deck_wind(
+    p: &Parameters,
+    track: &TrackLine,
+    gauss: &[GaussPoint],
+) -> Result<Option<DeckWind>, String> {
     let u = p.wind_speed;
     if !(u >= 0.0 && u.is_finite()) {
         return Err(format!("wind_speed must be ≥ 0 m/s, got {u}"));
@@ -71,11 +77,15 @@ pub(super) fn deck_wind(p: &Parameters, track: &TrackLine) -> Result<Option<Deck
     } else {
         None
     };
+    let stations = field
+        .as_ref()
+        .map_or_else(Vec::new, |f| gauss.iter().map(|g| f.station_point(g.x)).collect());
     Ok(Some(DeckWind {
         steady,
         u_mean: u,
         w_coef,
         field,
+        stations,
     }))
 }
 
