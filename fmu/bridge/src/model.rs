@@ -399,6 +399,10 @@ impl Model {
             ("acceleration", &self.state.a),
         ];
         for (kind, x) in kinds {
+            // All finite (the common case) in one pass without early exit; then which one is not.
+            if x.iter().fold(true, |ok, v| ok & v.is_finite()) {
+                continue;
+            }
             if let Some(d) = x.iter().position(|v| !v.is_finite()) {
                 let coordinate = if self.core.modal.is_some() {
                     "modal coordinate"
@@ -430,8 +434,8 @@ impl Model {
         }
         fact.solve_in_place(&mut u_new);
         let st = &mut self.state;
-        for (i, &un) in u_new.iter().enumerate() {
-            nm.update(un, &mut st.u[i], &mut st.v[i], &mut st.a[i]);
+        for (((&un, u), v), a) in u_new.iter().zip(&mut st.u).zip(&mut st.v).zip(&mut st.a) {
+            nm.update(un, u, v, a);
         }
         self.tag = core.step_memo.fresh_tag();
         self.steps += 1;
@@ -443,20 +447,22 @@ impl Model {
         let core = &self.core;
         let n = core.fe.n_dof();
         let st = &self.state;
-        let mut xm = vec![0.0; n];
-        let mut xk = vec![0.0; n];
-        for i in 0..n {
-            let c = nm.a1 * st.u[i] + nm.a4 * st.v[i] + nm.a5 * st.a[i];
-            xm[i] = nm.a0 * st.u[i] + nm.a2 * st.v[i] + nm.a3 * st.a[i] + core.alpha * c;
-            xk[i] = core.beta * c;
-        }
+        let (xm, xk): (Vec<f64>, Vec<f64>) =
+            st.u.iter()
+                .zip(&st.v)
+                .zip(&st.a)
+                .map(|((&u, &v), &a)| {
+                    let c = nm.a1 * u + nm.a4 * v + nm.a5 * a;
+                    (nm.a0 * u + nm.a2 * v + nm.a3 * a + core.alpha * c, core.beta * c)
+                })
+                .unzip();
         let mut ym = vec![0.0; n];
         let mut yk = vec![0.0; n];
         core.m_sparse.mul_vec(&xm, &mut ym);
         core.k_sparse.mul_vec(&xk, &mut yk);
         let mut f = self.wind_vector(t);
-        for i in 0..n {
-            f[i] += ym[i] + yk[i];
+        for ((f, ym), yk) in f.iter_mut().zip(&ym).zip(&yk) {
+            *f += ym + yk;
         }
         f
     }
