@@ -475,7 +475,8 @@ impl SyntheticLoad {
     #[inline(always)]
     fn rows(&mut self, start: usize) {
         let nc = self.channels;
-        let mut block = [[0.0; LANES]; 32];
+        // Small blocks: zeroing the block costs more than the calls it saves beyond 8 rows.
+        let mut block = [[0.0; LANES]; 8];
         for rows in self.buffer[start..].chunks_mut(block.len() * nc) {
             let etas = &mut block[..rows.len() / nc];
             self.noise.fill(etas);
