@@ -7,6 +7,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::banded::{NotPositiveDefinite, SymBand};
 
+/// The unrolling of the solves' inner loops (rows are padded to a multiple of it).
+const LANES: usize = 4;
+
 /// A Cholesky factor L in envelope storage.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct EnvelopeCholesky {
@@ -28,8 +31,11 @@ impl EnvelopeCholesky {
         for i in 0..n {
             let (j0, row) = a.lower_row(i);
             let lead = row[..row.len() - 1].iter().take_while(|v| **v == 0.0).count();
-            first.push(j0 + lead);
-            data.extend_from_slice(&row[lead..]);
+            // Rows padded with (exact) zeros to a multiple of LANES left of the diagonal where the
+            // band allows: the solves' inner loops then run without a remainder.
+            let off = (i - j0 - lead).next_multiple_of(LANES).min(i - j0);
+            first.push(i - off);
+            data.extend_from_slice(&row[row.len() - 1 - off..]);
             start.push(data.len());
         }
         let mut l = EnvelopeCholesky { first, start, data };
