@@ -446,14 +446,9 @@ impl SyntheticLoad {
 
     /// Generate samples so that every t ≤ `t_max` can be interpolated.
     pub fn ensure(&mut self, t_max: f64) {
-        let need = self.index(t_max) + 2;
-        let have = self.first + self.samples();
-        if need < have {
+        let Some(start) = self.grow(t_max) else {
             return;
-        }
-        let count = (need + 1 - have) as usize;
-        let start = self.buffer.len();
-        self.buffer.resize(start + count * self.channels, 0.0);
+        };
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU has AVX2 (checked just above), the only requirement of rows_avx2.
@@ -461,6 +456,19 @@ impl SyntheticLoad {
             return;
         }
         self.rows(start);
+    }
+
+    /// Room for the rows up to `t_max` at the buffer's end; where they start (None: none needed).
+    fn grow(&mut self, t_max: f64) -> Option<usize> {
+        let need = self.index(t_max) + 2;
+        let have = self.first + self.samples();
+        if need < have {
+            return None;
+        }
+        let count = (need + 1 - have) as usize;
+        let start = self.buffer.len();
+        self.buffer.resize(start + count * self.channels, 0.0);
+        Some(start)
     }
 
     /// [`SyntheticLoad::rows`] compiled for AVX2.
@@ -768,6 +776,11 @@ mod tests {
             };
             let mut s = SyntheticLoad::new(spec, &data, &proj, surface()).unwrap();
             let mut noise = s.noise.clone();
+            // Compiled without AVX2 (what `ensure` runs on a CPU without it): the same rows.
+            let mut portable = s.clone();
+            if let Some(start) = portable.grow(0.1) {
+                portable.rows(start);
+            }
             // The previous construction and sum.
             let nc = proj.channels();
             let intensity = position_factor(position);
@@ -801,6 +814,7 @@ mod tests {
                 }
             }
             assert_eq!(s.samples(), 2003);
+            assert_eq!(portable, s);
         }
     }
 
