@@ -43,23 +43,9 @@ impl After {
     /// The `units` (in order) of `coupled`, to step on up to `threads` threads (0 or 1: on the
     /// caller's); starts the pool if a stage has several units.
     pub fn new(coupled: &Coupled, units: Vec<usize>, threads: usize) -> Result<After, RunError> {
-        let n = coupled.slots.len();
-        let mut stage_of = vec![0; n];
-        let mut stages: Vec<Range<usize>> = Vec::new();
-        for (i, &u) in units.iter().enumerate() {
-            let current = stages.len();
-            let depends = (0..coupled.incoming(u)).any(|k| {
-                let from = coupled.incoming_from(u, k);
-                current > 0 && from != u && stage_of.get(from) == Some(&current)
-            });
-            match stages.last_mut() {
-                Some(stage) if !depends => stage.end = i + 1,
-                _ => stages.push(i..i + 1),
-            }
-            if let Some(s) = stage_of.get_mut(u) {
-                *s = stages.len();
-            }
-        }
+        let (stages, stage_of) = stages(coupled.slots.len(), &units, |u, from| {
+            (0..coupled.incoming(u)).any(|k| coupled.incoming_from(u, k) == from)
+        });
         let widest = stages.iter().map(ExactSizeIterator::len).max().unwrap_or(0);
         let threads = threads.min(widest).max(1);
         let pool = if threads > 1 {
@@ -160,9 +146,58 @@ impl After {
     }
 }
 
+/// The stages of `units` (in order, of a system of `n` units) as ranges of `units`, and per unit of
+/// the system its stage + 1 (0: not among `units`); `feeds(u, v)` says whether unit `u` takes an
+/// input from unit `v`. A unit starts a new stage when it is fed by another one of the current stage.
+fn stages(
+    n: usize,
+    units: &[usize],
+    feeds: impl Fn(usize, usize) -> bool,
+) -> (Vec<Range<usize>>, Vec<usize>) {
+    let mut stage_of = vec![0; n];
+    let mut stages: Vec<Range<usize>> = Vec::new();
+    for (i, &u) in units.iter().enumerate() {
+        let start = stages.last().map_or(0, |s| s.start);
+        let depends = units[start..i].iter().any(|&v| v != u && feeds(u, v));
+        match stages.last_mut() {
+            Some(stage) if !depends => stage.end = i + 1,
+            _ => stages.push(i..i + 1),
+        }
+        if let Some(s) = stage_of.get_mut(u) {
+            *s = stages.len();
+        }
+    }
+    (stages, stage_of)
+}
+
 /// One unit of a stage stepped in parallel, and how its step failed.
 struct Task<'a> {
     unit: usize,
     slot: &'a mut Slot,
     failed: Option<Fmi2Error>,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Units 1 … 6 after the group (0): none feeds another — one stage; 3 fed by 2, 5 fed by 3 and
+    /// 2 fed by 6 (a later unit, whose value of the last step it takes) — stages [1, 2], [3, 4],
+    /// [5, 6]; a unit fed by itself or by the group only stays in its stage.
+    #[test]
+    fn a_unit_fed_by_another_of_its_stage_starts_the_next() {
+        let units = [1, 2, 3, 4, 5, 6];
+        let (s, of) = stages(7, &units, |u, v| v == 0 || u == v);
+        assert_eq!((s.len(), s.first()), (1, Some(&(0..6))));
+        assert_eq!(of, [0, 1, 1, 1, 1, 1, 1]);
+        let links = [(3, 2), (5, 3), (2, 6), (4, 4), (1, 0)];
+        let (s, of) = stages(7, &units, |u, v| links.contains(&(u, v)));
+        assert_eq!(s, [0..2, 2..4, 4..6]);
+        assert_eq!(of, [0, 1, 1, 2, 2, 3, 3]);
+        // In another order: 6, 2 (fed by 6), 3 (fed by 2), 1, 5 (fed by 3), 4.
+        let (s, _) = stages(7, &[6, 2, 3, 1, 5, 4], |u, v| links.contains(&(u, v)));
+        assert_eq!(s, [0..1, 1..2, 2..4, 4..6]);
+        let (s, of) = stages(3, &[], |_, _| true);
+        assert!(s.is_empty() && of == [0, 0, 0]);
+    }
 }

@@ -17,6 +17,9 @@
 /// Relative size below which a column counts as dependent on the ones before it.
 const DEPENDENT: f64 = 1e-10;
 
+/// One macro step's columns: weighted Δr and Δx̃, oldest first.
+type Columns = (Vec<Vec<f64>>, Vec<Vec<f64>>);
+
 /// The quasi-Newton state of the iteration.
 #[derive(Debug, Clone, Default)]
 pub struct QuasiNewton {
@@ -26,7 +29,7 @@ pub struct QuasiNewton {
     v: Vec<Vec<f64>>,
     w: Vec<Vec<f64>>,
     /// Columns of the previous steps, newest step first.
-    old: Vec<(Vec<Vec<f64>>, Vec<Vec<f64>>)>,
+    old: Vec<Columns>,
     /// The previous iterate's weighted residual and x̃, if this step had one.
     previous_r: Vec<f64>,
     previous_x: Vec<f64>,
@@ -128,7 +131,7 @@ impl Factor {
 fn sequence<'a>(
     v: &'a [Vec<f64>],
     w: &'a [Vec<f64>],
-    old: &'a [(Vec<Vec<f64>>, Vec<Vec<f64>>)],
+    old: &'a [Columns],
 ) -> impl Iterator<Item = (&'a Vec<f64>, &'a Vec<f64>)> + 'a {
     v.iter()
         .zip(w)
@@ -360,7 +363,7 @@ mod tests {
         let (atol, rtol) = (1e-3, 1e-2);
         let mut qn = QuasiNewton::new(2);
         // The reference's own copy of the columns: (weighted Δr, Δx̃) per step, newest step first.
-        let mut steps: Vec<(Vec<Vec<f64>>, Vec<Vec<f64>>)> = Vec::new();
+        let mut steps: Vec<Columns> = Vec::new();
         let mut seed = 7;
         let mut x: Vec<f64> = (0..n).map(|_| noise(&mut seed)).collect();
         let mut compared = 0;
