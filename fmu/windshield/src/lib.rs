@@ -14,6 +14,7 @@ pub mod pressure;
 pub mod probe_frame;
 pub mod rk45;
 pub mod starccm;
+mod synthetic;
 pub mod uff;
 pub mod variables;
 
