@@ -507,7 +507,8 @@ impl Model {
             // F_k = −S_k·p_k (outer-minus-inner pressure pushes inwards). With no pressure on this
             // side the projection only adds zeros to the channels' 0.0: skipped, same values.
             let p = &u.p[si][..npts];
-            if p.iter().any(|&pk| pk != 0.0) {
+            // Some p_k ≠ 0 (−0.0 is zero, NaN is not, as for `!=`), without a branch per value.
+            if p.iter().fold(0, |bits, &pk| bits | (pk.to_bits() << 1)) != 0 {
                 let mut f = [0.0; MAX_POINTS];
                 for ((fk, pt), pk) in f.iter_mut().zip(&self.data.points).zip(p) {
                     *fk = -pt.area * pk;
