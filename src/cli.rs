@@ -13,7 +13,7 @@ use std::path::{Path, PathBuf};
 
 use clap::{Args, ValueEnum};
 
-use railcosim::algorithm::{OnFault, Predictor};
+use railcosim::algorithm::{OnFault, Predictor, ToleranceScale};
 use railcosim::fmi2::Fmu;
 
 use crate::error_chain;
@@ -99,6 +99,9 @@ pub struct RunArgs {
     /// Absolute tolerance of the iterated values (iterative) [default: the system's, else 1e-10].
     #[arg(long)]
     pub atol: Option<f64>,
+    /// What the relative tolerance is relative to (iterative) [default: the system's, else value].
+    #[arg(long, value_enum)]
+    pub tolerance_scale: Option<ToleranceScale>,
     /// Most iterations per step (iterative) [default: the system's, else 50].
     #[arg(long)]
     pub max_iterations: Option<u32>,

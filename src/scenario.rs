@@ -79,6 +79,8 @@ pub struct RunSpec {
     pub rtol: Option<f64>,
     /// Absolute tolerance of the iterated values.
     pub atol: Option<f64>,
+    /// What `rtol` is relative to: `value` (|x|) or `peak` (the largest |x| so far).
+    pub tolerance_scale: Option<String>,
     /// Most iterations per step.
     pub max_iterations: Option<u32>,
     /// First guess of each step's iteration: `constant`, `linear` or `quadratic`.
@@ -215,6 +217,7 @@ fn merge_run(base: RunSpec, over: RunSpec) -> RunSpec {
         algorithm: over.algorithm.or(base.algorithm),
         rtol: over.rtol.or(base.rtol),
         atol: over.atol.or(base.atol),
+        tolerance_scale: over.tolerance_scale.or(base.tolerance_scale),
         max_iterations: over.max_iterations.or(base.max_iterations),
         predictor: over.predictor.or(base.predictor),
         quasi_newton: over.quasi_newton.or(base.quasi_newton),
@@ -327,6 +330,7 @@ impl Scenario {
                 algorithm: run.algorithm.clone(),
                 rtol: run.rtol,
                 atol: run.atol,
+                tolerance_scale: run.tolerance_scale.clone(),
                 max_iterations: run.max_iterations,
                 predictor: run.predictor.clone(),
                 quasi_newton: run.quasi_newton,

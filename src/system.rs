@@ -137,6 +137,8 @@ pub struct RunDefaults {
     pub rtol: Option<f64>,
     /// Absolute tolerance of the iterated values.
     pub atol: Option<f64>,
+    /// What `rtol` is relative to: `value` (|x|) or `peak` (the largest |x| so far).
+    pub tolerance_scale: Option<String>,
     /// Most iterations per macro step.
     pub max_iterations: Option<u32>,
     /// First guess of each step's iteration: `constant`, `linear` or `quadratic` extrapolation.

@@ -292,3 +292,79 @@ fn the_systems_predictor_and_quasi_newton_settings_drive_the_iteration() {
         "{text}"
     );
 }
+
+/// `--tolerance-scale peak` measures each iterated value's change against its largest magnitude so
+/// far: the oscillators' forces and positions pass through zero, where a tolerance relative to the
+/// value itself shrinks to atol, so the peak scale needs fewer sweeps and still stays within the
+/// tolerance of the peak of a tightly iterated run. The system's `tolerance_scale` acts as the flag;
+/// an unknown scale is refused by name.
+#[test]
+fn the_peak_tolerance_scale_keeps_the_peaks_accuracy_with_fewer_sweeps() {
+    let dir = common::scratch("cli-tolerance-scale");
+    let write = |name: &str, scale: Option<&str>| {
+        let mut system = oscillator_pair_system(name);
+        system.run.algorithm = Some("iterative".into());
+        system.run.rtol = Some(1e-4);
+        system.run.atol = Some(1e-14);
+        system.run.tolerance_scale = scale.map(String::from);
+        let ssd = dir.join(format!("{name}.ssd"));
+        railcosim::ssp::write_ssd(&system, &ssd, None).unwrap();
+        ssd
+    };
+    let run = |ssd: &std::path::Path, extra: &[&str]| -> Vec<Vec<f64>> {
+        let csv = ssd.with_extension(format!("{}.csv", extra.join("")));
+        let mut args = vec![
+            "run",
+            ssd.to_str().unwrap(),
+            "--stop",
+            "2",
+            "--record-iterations",
+            "-o",
+            csv.to_str().unwrap(),
+        ];
+        args.extend_from_slice(extra);
+        let out = railcosim(&args);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let text = std::fs::read_to_string(&csv).unwrap();
+        text.lines()
+            .skip(1)
+            .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+            .collect()
+    };
+    let plain = write("plain", None);
+    let value = run(&plain, &[]);
+    let peak = run(&plain, &["--tolerance-scale", "peak"]);
+    let tight = run(&plain, &["--tolerance", "1e-11"]);
+    let sweeps = |rows: &[Vec<f64>]| rows.iter().map(|r| r[1]).sum::<f64>();
+    assert!(
+        sweeps(&peak) < sweeps(&value),
+        "peak {} sweeps, value {}",
+        sweeps(&peak),
+        sweeps(&value)
+    );
+    for c in 2..tight[0].len() {
+        let top = tight.iter().map(|r| r[c].abs()).fold(0.0, f64::max);
+        let worst = peak
+            .iter()
+            .zip(&tight)
+            .map(|(a, b)| (a[c] - b[c]).abs())
+            .fold(0.0, f64::max);
+        assert!(worst <= 1e-4 * top, "column {c}: {worst} of peak {top}");
+    }
+    let own = write("own", Some("peak"));
+    assert_eq!(run(&own, &[]), peak, "the file's setting acts as the flag");
+    assert_eq!(
+        run(&own, &["--tolerance-scale", "value"]),
+        value,
+        "the command line overrides the file"
+    );
+    let bad = write("bad", Some("largest"));
+    let out = railcosim(&["run", bad.to_str().unwrap()]);
+    let text = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !out.status.success()
+            && text.contains("tolerance_scale \"largest\"")
+            && text.contains("value or peak"),
+        "{text}"
+    );
+}

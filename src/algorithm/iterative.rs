@@ -1,6 +1,7 @@
 //! Iterative strong coupling (intersystem iteration): every unit's state is saved, the units step, the
 //! coupled values are exchanged, and — until their largest change is below atol + rtol·|value| — the
 //! states are restored and the step is repeated with the new (optionally Aitken-relaxed) values.
+//! |value| is the value's own magnitude, or (scale `peak`) the largest it has had in the run so far.
 //!
 //! A sweep steps the units either all from the same guesses (Jacobi sweep: every connection is
 //! iterated) or one after another in a given order (Gauss–Seidel sweep: a unit gets the values of the
@@ -22,6 +23,17 @@ pub enum NonConvergence {
     Warn,
 }
 
+/// What the relative tolerance is relative to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
+pub enum ToleranceScale {
+    /// The value's own magnitude in this iteration: |x|.
+    #[default]
+    Value,
+    /// The largest magnitude the value has had at the converged steps so far, or now if larger: a
+    /// value passing through zero keeps the tolerance of its peak, as results are compared.
+    Peak,
+}
+
 /// Settings of the iteration.
 #[derive(Debug, Clone, PartialEq)]
 pub struct IterativeOptions {
@@ -29,6 +41,8 @@ pub struct IterativeOptions {
     pub atol: f64,
     /// Relative tolerance of the iterated values.
     pub rtol: f64,
+    /// What `rtol` is relative to.
+    pub scale: ToleranceScale,
     /// Most sweeps (unit steps) per macro step.
     pub max_iterations: u32,
     /// Aitken's dynamic relaxation (else the fixed factor `relaxation`).
@@ -59,6 +73,7 @@ impl Default for IterativeOptions {
         IterativeOptions {
             atol: 1e-10,
             rtol: 1e-8,
+            scale: ToleranceScale::Value,
             max_iterations: 50,
             aitken: false,
             relaxation: 1.0,
@@ -110,6 +125,10 @@ pub struct Iterative {
     first_guess: Vec<f64>,
     residual: Vec<f64>,
     previous_residual: Vec<f64>,
+    /// Per iterated value, its largest magnitude at the converged steps so far (scale `peak`).
+    peak: Vec<f64>,
+    /// Per iterated value, atol + rtol·|value| of the last sweep: its convergence tolerance.
+    tolerance: Vec<f64>,
 }
 
 impl Iterative {
@@ -360,12 +379,20 @@ impl Algorithm for Iterative {
             self.x_tilde.clear();
             residual = 0.0;
             let mut change: f64 = 0.0;
+            self.peak.resize(self.iterated.len(), 0.0);
+            self.tolerance.clear();
             for (i, &(u, k)) in self.iterated.iter().enumerate() {
                 let new = coupled.incoming_value(u, k);
                 let r = new - self.guess[i];
                 self.residual.push(r);
                 self.x_tilde.push(new);
-                let scaled = r.abs() / (atol + rtol * new.abs());
+                let magnitude = match self.options.scale {
+                    ToleranceScale::Value => new.abs(),
+                    ToleranceScale::Peak => new.abs().max(self.peak[i]),
+                };
+                let tolerance = atol + rtol * magnitude;
+                self.tolerance.push(tolerance);
+                let scaled = r.abs() / tolerance;
                 // A NaN change (∞ − ∞, ∞/∞) is no convergence: f64::max would drop it.
                 residual = if scaled.is_nan() {
                     f64::INFINITY
@@ -379,6 +406,9 @@ impl Algorithm for Iterative {
                 };
             }
             if residual <= 1.0 {
+                for (p, x) in self.peak.iter_mut().zip(&self.x_tilde) {
+                    *p = p.max(x.abs());
+                }
                 self.step_after(coupled, t, h)?;
                 return Ok(StepStats {
                     iterations,
@@ -393,7 +423,13 @@ impl Algorithm for Iterative {
                 return self.diverged(coupled, t, h, iterations, smallest, change);
             }
             if let Some(qn) = &mut self.quasi_newton {
-                qn.update(&mut self.guess, &self.x_tilde, &self.residual, atol, rtol, omega);
+                qn.update(
+                    &mut self.guess,
+                    &self.x_tilde,
+                    &self.residual,
+                    &self.tolerance,
+                    omega,
+                );
                 continue;
             }
             if aitken && iterations > 1 {

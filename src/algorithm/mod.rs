@@ -10,7 +10,7 @@ mod quasi_newton;
 
 pub use coupled::{Coupled, Ports, Slot};
 pub use gauss_seidel::GaussSeidel;
-pub use iterative::{Iterative, IterativeOptions, NonConvergence, Predictor};
+pub use iterative::{Iterative, IterativeOptions, NonConvergence, Predictor, ToleranceScale};
 pub use jacobi::Jacobi;
 
 use std::collections::HashSet;

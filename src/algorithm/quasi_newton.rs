@@ -4,8 +4,8 @@
 //! The sweep is a fixed-point map x̃ = H(x) of the iterated values with residual r = x̃ − x. From the
 //! differences of the iterates, V = [Δr_i] and W = [Δx̃_i], the next guess is x̃ + W·α with α the least
 //! squares solution of V·α ≈ −r: the secant approximation of the inverse Jacobian of the residual.
-//! The residuals are weighted by 1/(atol + rtol·|x|), the scale of the convergence test, so values
-//! in different units count alike. Dependent columns (the newest kept first) are dropped in the QR
+//! The residuals are weighted by 1/tolerance, the scale of the convergence test (atol + rtol·|x|),
+//! so values in different units count alike. Dependent columns (the newest kept first) are dropped in the QR
 //! factorisation (modified Gram–Schmidt).
 
 /// Relative size below which a column counts as dependent on the ones before it.
@@ -48,20 +48,13 @@ impl QuasiNewton {
         self.weights.clear();
     }
 
-    /// The next guess from the last one's x̃ and residual r = x̃ − guess; `omega` relaxes the first
-    /// update when no columns are known. Weights are fixed at the step's first call.
-    pub fn update(
-        &mut self,
-        guess: &mut [f64],
-        x_tilde: &[f64],
-        r: &[f64],
-        atol: f64,
-        rtol: f64,
-        omega: f64,
-    ) {
+    /// The next guess from the last one's x̃ and residual r = x̃ − guess, each value weighted by
+    /// 1/`tolerance` (its convergence tolerance); `omega` relaxes the first update when no columns
+    /// are known. Weights are fixed at the step's first call.
+    pub fn update(&mut self, guess: &mut [f64], x_tilde: &[f64], r: &[f64], tolerance: &[f64], omega: f64) {
         let n = guess.len();
         if self.weights.len() != n {
-            self.weights = x_tilde.iter().map(|x| 1.0 / (atol + rtol * x.abs())).collect();
+            self.weights = tolerance.iter().map(|s| 1.0 / s).collect();
             self.old.retain(|(v, _)| v.first().is_some_and(|c| c.len() == n));
         }
         let rw: Vec<f64> = r.iter().zip(&self.weights).map(|(r, w)| r * w).collect();
@@ -176,7 +169,7 @@ mod tests {
             if last < 1e-12 {
                 break;
             }
-            qn.update(&mut x, &xt, &r, 1.0, 0.0, 0.5);
+            qn.update(&mut x, &xt, &r, &[1.0; 3], 0.5);
         }
         assert!(last < 1e-12, "residual {last} after n + 1 updates");
         // The fixed point solves (I − A)x = b.
@@ -207,7 +200,7 @@ mod tests {
                 if r.iter().all(|v| v.abs() < 1e-12) {
                     break;
                 }
-                qn.update(&mut x, &xt, &r, 1.0, 0.0, 0.5);
+                qn.update(&mut x, &xt, &r, &[1.0; 2], 0.5);
                 assert!(sweeps < 10);
             }
             // Step 1: relaxation, then two secant updates; step 2: the reused columns are exact.

@@ -9,7 +9,7 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use railcosim::algorithm::{
     run_cancellable as run_system, Algorithm, GaussSeidel, Iterative, IterativeOptions, Jacobi,
-    NonConvergence, RunSettings,
+    NonConvergence, RunSettings, ToleranceScale,
 };
 use railcosim::fmi2::{DefaultExperiment, Fmu, Value};
 use railcosim::record::Recorder;
@@ -242,6 +242,16 @@ fn iterative(
             )
         })?,
     };
+    let scale = match (args.tolerance_scale, defaults.tolerance_scale.as_deref()) {
+        (Some(s), _) => s,
+        (None, None) => ToleranceScale::Value,
+        (None, Some(name)) => clap::ValueEnum::from_str(name, false).map_err(|_| {
+            format!(
+                "{}: tolerance_scale \"{name}\": expected value or peak",
+                system.origin
+            )
+        })?,
+    };
     let quasi_newton = match (args.no_quasi_newton, args.quasi_newton) {
         (true, _) => None,
         (false, Some(reuse)) => Some(reuse),
@@ -250,6 +260,7 @@ fn iterative(
     let it = Iterative::new(IterativeOptions {
         atol: args.atol.or(defaults.atol).unwrap_or(1e-10),
         rtol: args.tolerance.or(defaults.rtol).unwrap_or(1e-8),
+        scale,
         max_iterations: args.max_iterations.or(defaults.max_iterations).unwrap_or(50),
         aitken: args.aitken,
         relaxation: args.relaxation,

@@ -99,6 +99,7 @@ fn run_defaults(attrs: &[(String, String)]) -> Result<RunDefaults, String> {
         algorithm: attr(attrs, "algorithm").map(String::from),
         rtol: number("rtol")?,
         atol: number("atol")?,
+        tolerance_scale: attr(attrs, "toleranceScale").map(String::from),
         max_iterations: whole("maxIterations")?,
         predictor: attr(attrs, "predictor").map(String::from),
         quasi_newton: whole("quasiNewton")?,
@@ -121,6 +122,9 @@ fn run_element(run: &RunDefaults) -> String {
     }
     if let Some(x) = run.atol {
         put("atol", real_text(x));
+    }
+    if let Some(s) = &run.tolerance_scale {
+        put("toleranceScale", s.clone());
     }
     if let Some(n) = run.max_iterations {
         put("maxIterations", n.to_string());

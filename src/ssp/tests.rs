@@ -25,6 +25,7 @@ fn round_trip_in_text() {
         algorithm: Some("iterative".into()),
         rtol: Some(1e-4),
         atol: Some(1e-7),
+        tolerance_scale: Some("peak".into()),
         max_iterations: Some(30),
         predictor: Some("linear".into()),
         quasi_newton: Some(2),
