@@ -4,8 +4,8 @@
 //! The sweep is a fixed-point map x̃ = H(x) of the iterated values with residual r = x̃ − x. From the
 //! differences of the iterates, V = [Δr_i] and W = [Δx̃_i], the next guess is x̃ + W·α with α the least
 //! squares solution of V·α ≈ −r: the secant approximation of the inverse Jacobian of the residual.
-//! The residuals are weighted by 1/(atol + rtol·|x|), the scale of the convergence test, so values
-//! in different units count alike. Dependent columns (the newest kept first) are dropped in the QR
+//! The residuals are weighted by 1/tolerance, the scale of the convergence test (atol + rtol·|x|),
+//! so values in different units count alike. Dependent columns (the newest kept first) are dropped in the QR
 //! factorisation (modified Gram–Schmidt).
 //!
 //! The columns are taken newest first, so a new column changes the whole factorisation; but a new
@@ -169,22 +169,14 @@ impl QuasiNewton {
         self.weights.clear();
     }
 
-    /// The next guess from the last one's x̃ and residual r = x̃ − guess; `omega` relaxes the first
-    /// update when no columns are known. Weights are fixed at the step's first call.
-    pub fn update(
-        &mut self,
-        guess: &mut [f64],
-        x_tilde: &[f64],
-        r: &[f64],
-        atol: f64,
-        rtol: f64,
-        omega: f64,
-    ) {
+    /// The next guess from the last one's x̃ and residual r = x̃ − guess, each value weighted by
+    /// 1/`tolerance` (its convergence tolerance); `omega` relaxes the first update when no columns
+    /// are known. Weights are fixed at the step's first call.
+    pub fn update(&mut self, guess: &mut [f64], x_tilde: &[f64], r: &[f64], tolerance: &[f64], omega: f64) {
         let n = guess.len();
         if self.weights.len() != n {
             self.weights.clear();
-            self.weights
-                .extend(x_tilde.iter().map(|x| 1.0 / (atol + rtol * x.abs())));
+            self.weights.extend(tolerance.iter().map(|s| 1.0 / s));
             let before = self.old.len();
             self.old.retain(|(v, _)| v.first().is_some_and(|c| c.len() == n));
             if self.old.len() != before {
@@ -290,7 +282,7 @@ mod tests {
             if last < 1e-12 {
                 break;
             }
-            qn.update(&mut x, &xt, &r, 1.0, 0.0, 0.5);
+            qn.update(&mut x, &xt, &r, &[1.0; 3], 0.5);
         }
         assert!(last < 1e-12, "residual {last} after n + 1 updates");
         // The fixed point solves (I − A)x = b.
@@ -321,7 +313,7 @@ mod tests {
                 if r.iter().all(|v| v.abs() < 1e-12) {
                     break;
                 }
-                qn.update(&mut x, &xt, &r, 1.0, 0.0, 0.5);
+                qn.update(&mut x, &xt, &r, &[1.0; 2], 0.5);
                 assert!(sweeps < 10);
             }
             // Step 1: relaxation, then two secant updates; step 2: the reused columns are exact.
@@ -330,6 +322,11 @@ mod tests {
     }
 
     /// A small deterministic generator of values in [−1, 1).
+    /// atol + rtol·|x| per value: the iteration's tolerance with scale `value`.
+    fn tolerance(x: &[f64], atol: f64, rtol: f64) -> Vec<f64> {
+        x.iter().map(|v| atol + rtol * v.abs()).collect()
+    }
+
     fn noise(seed: &mut u64) -> f64 {
         *seed = seed
             .wrapping_mul(6_364_136_223_846_793_005)
@@ -388,7 +385,7 @@ mod tests {
                 let columns: Vec<(&Vec<f64>, &Vec<f64>)> =
                     steps.iter().flat_map(|(v, w)| v.iter().zip(w).rev()).collect();
                 let mut next = x.clone();
-                qn.update(&mut next, &xt, &r, atol, rtol, 0.5);
+                qn.update(&mut next, &xt, &r, &tolerance(&xt, atol, rtol), 0.5);
                 if !columns.is_empty() {
                     let m = columns.len();
                     let vm = nalgebra::DMatrix::from_fn(n, m, |i, j| columns[j].0[i]);
@@ -438,8 +435,8 @@ mod tests {
                 let mut a = x.clone();
                 let mut b = x.clone();
                 fresh.factor = Factor::default();
-                fresh.update(&mut a, &xt, &r, atol, rtol, 0.5);
-                kept.update(&mut b, &xt, &r, atol, rtol, 0.5);
+                fresh.update(&mut a, &xt, &r, &tolerance(&xt, atol, rtol), 0.5);
+                kept.update(&mut b, &xt, &r, &tolerance(&xt, atol, rtol), 0.5);
                 assert_eq!(
                     a.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
                     b.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
