@@ -223,6 +223,31 @@ fn algorithm_of(args: &RunArgs, system: &System) -> Result<Box<dyn Algorithm>, S
     })
 }
 
+/// A named setting: the command line's value, else the system's name for it read as the command
+/// line reads it (an unknown name is refused with the choices), else None.
+fn choice<T: clap::ValueEnum>(
+    flag: Option<T>,
+    file: Option<&str>,
+    key: &str,
+    system: &System,
+) -> Result<Option<T>, String> {
+    match (flag, file) {
+        (Some(v), _) => Ok(Some(v)),
+        (None, None) => Ok(None),
+        (None, Some(name)) => T::from_str(name, false).map(Some).map_err(|_| {
+            let names: Vec<String> = T::value_variants()
+                .iter()
+                .filter_map(|v| v.to_possible_value().map(|p| p.get_name().to_string()))
+                .collect();
+            let expected = match names.split_last() {
+                Some((last, rest)) if !rest.is_empty() => format!("{} or {last}", rest.join(", ")),
+                _ => names.join(", "),
+            };
+            format!("{}: {key} \"{name}\": expected {expected}", system.origin)
+        }),
+    }
+}
+
 /// The iterative algorithm from the command line and the system's run settings.
 fn iterative(
     args: &RunArgs,
@@ -231,27 +256,15 @@ fn iterative(
     group: Vec<usize>,
 ) -> Result<Iterative, String> {
     let defaults = &system.run;
-    // The system's name for it reads as the command line's (`--predictor`).
-    let predictor = match (args.predictor, defaults.predictor.as_deref()) {
-        (Some(p), _) => p,
-        (None, None) => PredictorName::Constant,
-        (None, Some(name)) => clap::ValueEnum::from_str(name, false).map_err(|_| {
-            format!(
-                "{}: predictor \"{name}\": expected constant, linear or quadratic",
-                system.origin
-            )
-        })?,
-    };
-    let scale = match (args.tolerance_scale, defaults.tolerance_scale.as_deref()) {
-        (Some(s), _) => s,
-        (None, None) => ToleranceScale::Value,
-        (None, Some(name)) => clap::ValueEnum::from_str(name, false).map_err(|_| {
-            format!(
-                "{}: tolerance_scale \"{name}\": expected value or peak",
-                system.origin
-            )
-        })?,
-    };
+    let predictor = choice(args.predictor, defaults.predictor.as_deref(), "predictor", system)?
+        .unwrap_or(PredictorName::Constant);
+    let scale = choice(
+        args.tolerance_scale,
+        defaults.tolerance_scale.as_deref(),
+        "tolerance_scale",
+        system,
+    )?
+    .unwrap_or(ToleranceScale::Value);
     let quasi_newton = match (args.no_quasi_newton, args.quasi_newton) {
         (true, _) => None,
         (false, Some(reuse)) => Some(reuse),
