@@ -44,6 +44,20 @@ fn splitmix_next(x: &mut u64) -> u64 {
     z ^ (z >> 31)
 }
 
+/// One xoshiro256++ step of a lane's state (s0, s1, s2, s3): its next 64-bit output.
+#[inline(always)]
+fn xoshiro_next(s0: &mut u64, s1: &mut u64, s2: &mut u64, s3: &mut u64) -> u64 {
+    let result = s0.wrapping_add(*s3).rotate_left(23).wrapping_add(*s0);
+    let t = *s1 << 17;
+    *s2 ^= *s0;
+    *s3 ^= *s1;
+    *s1 ^= *s2;
+    *s0 ^= *s3;
+    *s2 ^= t;
+    *s3 = s3.rotate_left(45);
+    result
+}
+
 /// `Xoshiro256PlusPlus::seed_from_u64(seed)`'s state: four SplitMix64 outputs (an all-zero state,
 /// which SplitMix64 never gives for four outputs in a row, would be re-seeded from 0).
 fn xoshiro_state(seed: u64) -> [u64; 4] {
@@ -127,15 +141,7 @@ impl NoiseBank {
         let [s0, s1, s2, s3] = &mut self.rng;
         let mut bits = [0u64; LANES];
         for l in 0..LANES {
-            let result = s0[l].wrapping_add(s3[l]).rotate_left(23).wrapping_add(s0[l]);
-            let t = s1[l] << 17;
-            s2[l] ^= s0[l];
-            s3[l] ^= s1[l];
-            s1[l] ^= s2[l];
-            s0[l] ^= s3[l];
-            s2[l] ^= t;
-            s3[l] = s3[l].rotate_left(45);
-            bits[l] = result >> 11;
+            bits[l] = xoshiro_next(&mut s0[l], &mut s1[l], &mut s2[l], &mut s3[l]) >> 11;
         }
         // Coefficients in locals: the compiler reloaded them from `self` in every iteration.
         let [[h0, h1, h2, h3, h4], [l0, l1, l2, l3, l4]] = self.sections;
@@ -194,14 +200,7 @@ impl NoiseBank {
         for row in out.iter_mut() {
             let mut z_out = [0.0; W];
             for l in 0..W {
-                let result = s0[l].wrapping_add(s3[l]).rotate_left(23).wrapping_add(s0[l]);
-                let t = s1[l] << 17;
-                s2[l] ^= s0[l];
-                s3[l] ^= s1[l];
-                s1[l] ^= s2[l];
-                s0[l] ^= s3[l];
-                s2[l] ^= t;
-                s3[l] = s3[l].rotate_left(45);
+                let result = xoshiro_next(&mut s0[l], &mut s1[l], &mut s2[l], &mut s3[l]);
                 let x = ((1.0 / (1u64 << 53) as f64) * exact_f64(result >> 11) - 0.5) * (2.0 * 3f64.sqrt());
                 let y = h0 * x + h1 * hx1[l] + h2 * hx2[l] - h3 * hy1[l] - h4 * hy2[l];
                 (hx2[l], hx1[l], hy2[l], hy1[l]) = (hx1[l], x, hy1[l], y);
