@@ -48,16 +48,8 @@ impl After {
         });
         let widest = stages.iter().map(ExactSizeIterator::len).max().unwrap_or(0);
         let threads = threads.min(widest).max(1);
-        let pool = if threads > 1 {
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(threads - 1)
-                .thread_name(|i| format!("railcosim-after-{i}"))
-                .build()
-                .map_err(|e| RunError::Settings(format!("cannot start {threads} stepping threads: {e}")))?;
-            Some(Arc::new(pool))
-        } else {
-            None
-        };
+        // The calling thread steps units too: threads − 1 workers.
+        let pool = super::stepping_pool(threads - 1, "railcosim-after", threads)?;
         log::debug!(
             "{} units step after the group, in {} stages, on {threads} threads",
             units.len(),

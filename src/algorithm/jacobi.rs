@@ -29,16 +29,8 @@ impl Algorithm for Jacobi {
 
     fn prepare(&mut self, coupled: &mut Coupled) -> Result<(), RunError> {
         let threads = self.threads.min(coupled.slots.len());
-        self.pool = if threads > 1 {
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(threads)
-                .thread_name(|i| format!("railcosim-jacobi-{i}"))
-                .build()
-                .map_err(|e| RunError::Settings(format!("cannot start {threads} stepping threads: {e}")))?;
-            Some(Arc::new(pool))
-        } else {
-            None
-        };
+        let workers = if threads > 1 { threads } else { 0 };
+        self.pool = super::stepping_pool(workers, "railcosim-jacobi", threads)?;
         Ok(())
     }
 

@@ -16,6 +16,7 @@ pub use jacobi::Jacobi;
 
 use std::collections::HashSet;
 use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
 
 use crate::fmi2::{Fmi2Error, Status};
 use crate::system::Resolved;
@@ -235,6 +236,24 @@ pub struct RunSummary {
     /// The component that ended the run early by answering `fmi2Discard` with `fmi2Terminated`
     /// (the run then ends at its `fmi2LastSuccessfulTime`, [`RunSummary::end_time`]).
     pub terminated_by: Option<String>,
+}
+
+/// A pool of `workers` threads named `name-{i}` kept for a run (None for no workers); `threads`
+/// is the count the error message gives.
+fn stepping_pool(
+    workers: usize,
+    name: &'static str,
+    threads: usize,
+) -> Result<Option<Arc<rayon::ThreadPool>>, RunError> {
+    if workers == 0 {
+        return Ok(None);
+    }
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(workers)
+        .thread_name(move |i| format!("{name}-{i}"))
+        .build()
+        .map(|pool| Some(Arc::new(pool)))
+        .map_err(|e| RunError::Settings(format!("cannot start {threads} stepping threads: {e}")))
 }
 
 /// Instantiates, initializes and runs `resolved` with `algorithm`; the observer sees every step.

@@ -181,18 +181,8 @@ fn apply_sets(system: &mut System, sets: &[String]) -> Result<(), String> {
 
 fn algorithm_of(args: &RunArgs, system: &System) -> Result<Box<dyn Algorithm>, String> {
     let defaults = &system.run;
-    let kind = match (args.algorithm, defaults.algorithm.as_deref()) {
-        (Some(a), _) => a,
-        (None, None | Some("jacobi")) => AlgorithmName::Jacobi,
-        (None, Some("gauss-seidel")) => AlgorithmName::GaussSeidel,
-        (None, Some("iterative")) => AlgorithmName::Iterative,
-        (None, Some(other)) => {
-            return Err(format!(
-                "{}: algorithm \"{other}\": expected jacobi, gauss-seidel or iterative",
-                system.origin
-            ))
-        }
-    };
+    let kind = choice(args.algorithm, defaults.algorithm.as_deref(), "algorithm", system)?
+        .unwrap_or(AlgorithmName::Jacobi);
     let names: Vec<String> = system.components.iter().map(|c| c.name.clone()).collect();
     let pick = |cli: &[String], sys: &[String]| -> Vec<String> {
         if cli.is_empty() {

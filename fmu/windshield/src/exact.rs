@@ -299,10 +299,7 @@ mod tests {
         let data = default_data();
         let nc = n + 1;
         let proj = Projection::new(&data, n, DEFAULT_LAYOUT.width);
-        let surface = Surface {
-            width: DEFAULT_LAYOUT.width,
-            height: DEFAULT_LAYOUT.height,
-        };
+        let surface = DEFAULT_LAYOUT.surface();
         let spec = SyntheticSpec {
             dt: 5e-5,
             seed: 7,

@@ -18,7 +18,7 @@ mod synthetic;
 pub mod uff;
 pub mod variables;
 
-use fmi2_export::unit::no_variable;
+use fmi2_export::unit::{no_variable, not_settable};
 use fmi2_export::variables::array_index;
 use fmi2_export::{Environment, Log, ModelInfo, Unit, UnitError, UnitResult, ValueReference};
 use serde::{Deserialize, Serialize};
@@ -52,10 +52,6 @@ impl Default for Windshield {
 /// (side, 1-based index) if `vr` lies in `base + 100·stride·side + 1 … + count`.
 fn indexed(vr: ValueReference, base: u32, stride: u32, count: usize) -> Option<(usize, usize)> {
     (0..2u32).find_map(|side| array_index(vr, base + stride * side, count).map(|k| (side as usize, k)))
-}
-
-fn read_only(vr: ValueReference) -> UnitError {
-    UnitError::new(format!("variable with value reference {vr} cannot be set"))
 }
 
 /// The Real parameter or input field behind a value reference (`mut` for a mutable borrow).
@@ -165,7 +161,7 @@ impl Unit for Windshield {
         let is_input =
             (vr::SPEED..=vr::BASE_VZ).contains(&vr) || indexed(vr, vr::P_IN, 100, MAX_POINTS).is_some();
         let Some(field) = real_field!(self, vr, mut) else {
-            return Err(read_only(vr));
+            return Err(not_settable(vr));
         };
         *field = value;
         if is_input {

@@ -260,10 +260,7 @@ mod tests {
     use crate::modal::{default_data, DEFAULT_LAYOUT};
 
     fn surface() -> Surface {
-        Surface {
-            width: DEFAULT_LAYOUT.width,
-            height: DEFAULT_LAYOUT.height,
-        }
+        DEFAULT_LAYOUT.surface()
     }
 
     #[test]

@@ -302,6 +302,16 @@ pub struct DefaultLayout {
     pub rows: usize,
 }
 
+impl DefaultLayout {
+    /// The lateral part's surface (width × height).
+    pub fn surface(&self) -> crate::mapping::Surface {
+        crate::mapping::Surface {
+            width: self.width,
+            height: self.height,
+        }
+    }
+}
+
 /// The default layout: 4 columns × 5 rows over 0.24 m × 3.5 m, 21.6 kg/m².
 pub const DEFAULT_LAYOUT: DefaultLayout = DefaultLayout {
     width: 0.24,

@@ -403,10 +403,7 @@ mod tests {
     use crate::modal::{default_data, DEFAULT_LAYOUT};
 
     fn surface() -> Surface {
-        Surface {
-            width: DEFAULT_LAYOUT.width,
-            height: DEFAULT_LAYOUT.height,
-        }
+        DEFAULT_LAYOUT.surface()
     }
     /// The rows are the previous algorithm's (coefficients per channel and process built point by
     /// point, each channel summed mean + c_0·η_0 + … + c_5·η_5 from the same process samples), to
