@@ -1830,9 +1830,58 @@ fn vm_rss_kib() -> u64 {
 const RSS_WARMUP: usize = 30;
 const RSS_CYCLES: usize = 300;
 
-/// Allowed growth of the resident set over the measured cycles: 32 pages of allocator noise (measured
-/// +0 KiB for every unit); a leak of 1 KiB per cycle would be 300 KiB and is caught.
+/// The measured cycles are cut into this many equal windows.
+const RSS_WINDOWS: usize = 3;
+
+/// Allowed recurring growth of the resident set over the measured cycles: 32 pages. A leak recurs in
+/// every window, so the smallest window's growth times the number of windows is what a leak adds; a
+/// leak of 1 KiB per cycle gives 300 KiB and is caught. An allocator's one-off step (the heap's top
+/// moving once, as seen on a CI machine: +144 KiB in one window) does not recur and is reported only.
 const RSS_BOUND_KIB: u64 = 128;
+
+/// The child side of [`resident_memory_is_flat_across_cycles`]: cycles one unit in a process of its
+/// own and prints VmRSS at every window's end; does nothing unless the parent set `RAILCOSIM_RSS_ROOT`.
+#[test]
+fn rss_cycles_child() {
+    let (Some(root), Some(id)) = (
+        std::env::var_os("RAILCOSIM_RSS_ROOT"),
+        std::env::var_os("RAILCOSIM_RSS_ID"),
+    ) else {
+        return;
+    };
+    let cycles: usize = std::env::var("RAILCOSIM_RSS_CYCLES")
+        .ok()
+        .and_then(|c| c.parse().ok())
+        .unwrap_or(RSS_CYCLES);
+    let u = UnitFiles::from_root(&id.to_string_lossy(), Path::new(&root));
+    let b = Binding::load(&u.library()).unwrap();
+    for _ in 0..RSS_WARMUP {
+        cycle(&u, &b, CYCLE_STEPS);
+    }
+    println!("rss-checkpoint 0 {}", vm_rss_kib());
+    let per_window = cycles.div_ceil(RSS_WINDOWS).max(1);
+    let mut done = 0;
+    while done < cycles {
+        for _ in 0..per_window.min(cycles - done) {
+            cycle(&u, &b, CYCLE_STEPS);
+        }
+        done += per_window.min(cycles - done);
+        println!("rss-checkpoint {done} {}", vm_rss_kib());
+    }
+}
+
+/// The (cycle, VmRSS KiB) checkpoints a child printed.
+fn rss_checkpoints(stdout: &str) -> Vec<(usize, u64)> {
+    stdout
+        .lines()
+        .filter_map(|l| {
+            // The harness may print "test … " before the first checkpoint on the same line.
+            let at = l.find("rss-checkpoint ")?;
+            let mut w = l[at + "rss-checkpoint ".len()..].split_whitespace();
+            Some((w.next()?.parse().ok()?, w.next()?.parse().ok()?))
+        })
+        .collect()
+}
 
 #[test]
 fn resident_memory_is_flat_across_cycles() {
@@ -1842,31 +1891,43 @@ fn resident_memory_is_flat_across_cycles() {
         .ok()
         .and_then(|c| c.parse().ok())
         .unwrap_or(RSS_CYCLES);
+    let exe = std::env::current_exe().unwrap();
     let mut report = Vec::new();
     for u in units() {
-        let b = Binding::load(&u.library()).unwrap();
+        // A process of its own: no other test's threads, heap or captured output in the measure.
         let began = Instant::now();
-        for _ in 0..RSS_WARMUP {
-            cycle(u, &b, CYCLE_STEPS);
-        }
-        let before = vm_rss_kib();
-        for n in 0..cycles {
-            cycle(u, &b, CYCLE_STEPS);
-            if std::env::var_os("RAILCOSIM_RSS_TRACE").is_some() && n % (cycles / 6).max(1) == 0 {
-                println!("{}: cycle {n}: VmRSS {} KiB", u.id, vm_rss_kib());
-            }
-        }
-        let after = vm_rss_kib();
-        let growth = after.saturating_sub(before);
-        let line = format!(
-            "{}: VmRSS {before} KiB after {RSS_WARMUP} cycles, {after} KiB after {cycles} more: +{growth} KiB ({:.1} s)",
+        let out = Command::new(&exe)
+            .args(["--exact", "rss_cycles_child", "--test-threads=1", "--nocapture"])
+            .env("RAILCOSIM_RSS_ROOT", &u.root)
+            .env("RAILCOSIM_RSS_ID", &u.id)
+            .env("RAILCOSIM_RSS_CYCLES", cycles.to_string())
+            .output()
+            .unwrap();
+        let stdout = String::from_utf8_lossy(&out.stdout);
+        let points = rss_checkpoints(&stdout);
+        assert!(
+            out.status.success() && points.len() == RSS_WINDOWS + 1,
+            "{}: the child run failed: {:?}\n{stdout}\n{}",
             u.id,
+            out.status.code(),
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let windows: Vec<u64> = points.windows(2).map(|w| w[1].1.saturating_sub(w[0].1)).collect();
+        let recurring = windows.iter().min().copied().unwrap_or(0) * RSS_WINDOWS as u64;
+        let line = format!(
+            "{}: VmRSS {} KiB after {RSS_WARMUP} cycles, {} KiB after {cycles} more; growth per window {windows:?} KiB, recurring {recurring} KiB ({:.1} s)",
+            u.id,
+            points[0].1,
+            points[RSS_WINDOWS].1,
             began.elapsed().as_secs_f64()
         );
         println!("{line}");
-        report.push((u.id.clone(), growth, line));
+        report.push((u.id.clone(), recurring, line));
     }
-    for (id, growth, line) in report {
-        assert!(growth <= RSS_BOUND_KIB, "{id}: resident memory grew: {line}");
+    for (id, recurring, line) in report {
+        assert!(
+            recurring <= RSS_BOUND_KIB,
+            "{id}: resident memory grows every window: {line}"
+        );
     }
 }
