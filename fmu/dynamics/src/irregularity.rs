@@ -18,7 +18,7 @@ use rand::{Rng, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
 use serde::{Deserialize, Serialize};
 
-use crate::wind::fft;
+use rustfft::{num_complex::Complex, FftPlanner};
 
 /// The four irregularity components.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -232,6 +232,7 @@ impl Profile {
         let n = 1usize << spec.log2_points;
         let d_omega = 2.0 * PI / spec.period();
         let mut points = vec![[[0.0; 3]; 4]; n];
+        let ifft = FftPlanner::<f64>::new().plan_fft_inverse(n);
         for (ci, &c) in Component::ALL.iter().enumerate() {
             // c_k = √(2 S(Ω_k) ΔΩ) e^{iφ_k} on the lines inside the band.
             let mut coef = vec![(0.0f64, 0.0f64); n];
@@ -239,8 +240,8 @@ impl Profile {
                 coef[k] = (a * phi.cos(), a * phi.sin());
             }
             for order in 0..3 {
-                // (iΩ)^order c_k, then Re Σ_k c_k e^{+i2πkp/N} by conjugate–FFT.
-                let mut buf: Vec<(f64, f64)> = coef
+                // (iΩ)^order c_k, then Re Σ_k c_k e^{+i2πkp/N}: the inverse DFT, unnormalised.
+                let mut buf: Vec<Complex<f64>> = coef
                     .iter()
                     .enumerate()
                     .map(|(k, &(re, im))| {
@@ -250,12 +251,12 @@ impl Profile {
                             1 => (-w * im, w * re),
                             _ => (-w * w * re, -w * w * im),
                         };
-                        (z.0, -z.1)
+                        Complex::new(z.0, z.1)
                     })
                     .collect();
-                fft(&mut buf);
+                ifft.process(&mut buf);
                 for (point, b) in points.iter_mut().zip(&buf) {
-                    point[ci][order] = b.0;
+                    point[ci][order] = b.re;
                 }
             }
         }

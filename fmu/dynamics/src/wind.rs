@@ -15,6 +15,7 @@ use std::f64::consts::PI;
 
 use rand::{Rng, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
+use rustfft::{num_complex::Complex, FftPlanner};
 use serde::{Deserialize, Serialize};
 
 /// Von Kármán's constant κ of the log law.
@@ -280,10 +281,12 @@ impl WindField {
             u: Vec::new(),
             w: Vec::new(),
         };
+        let ifft = FftPlanner::<f64>::new().plan_fft_inverse(samples);
+        let mut scratch = vec![Complex::default(); ifft.get_inplace_scratch_len()];
         for (c, amp) in [(0u64, &amp_u), (1, &amp_w)] {
             let mut s = vec![(0.0f64, 0.0f64); n];
             let mut out = Vec::with_capacity(stations * samples);
-            let mut buf = vec![(0.0, 0.0); samples];
+            let mut buf = vec![Complex::default(); samples];
             for g in 0..=last {
                 let mut rng = station_rng(spec.seed, g, c);
                 for l in 0..n {
@@ -301,16 +304,13 @@ impl WindField {
                 if g < first {
                     continue;
                 }
-                buf.iter_mut().for_each(|b| *b = (0.0, 0.0));
+                buf.iter_mut().for_each(|b| *b = Complex::default());
                 for l in 0..n {
-                    buf[l + 1] = (amp[l] * s[l].0, amp[l] * s[l].1);
+                    buf[l + 1] = Complex::new(amp[l] * s[l].0, amp[l] * s[l].1);
                 }
-                // u(pΔt) = Re Σ_l c_l e^{+i2πlp/M}: an inverse DFT (conjugate, forward FFT, conjugate).
-                for b in buf.iter_mut() {
-                    b.1 = -b.1;
-                }
-                fft(&mut buf);
-                out.extend(buf.iter().map(|b| b.0 as f32));
+                // u(pΔt) = Re Σ_l c_l e^{+i2πlp/M}: the inverse DFT, unnormalised.
+                ifft.process_with_scratch(&mut buf, &mut scratch);
+                out.extend(buf.iter().map(|b| b.re as f32));
             }
             if c == 0 {
                 field.u = out;
@@ -381,7 +381,8 @@ impl WindField {
     }
 }
 
-/// In-place iterative radix-2 FFT, X_k = Σ x_n e^{−i2πkn/N}; `data.len()` a power of two.
+/// An in-place iterative radix-2 FFT, X_k = Σ x_n e^{−i2πkn/N}, `data.len()` a power of two: the
+/// spectral tests' analysis, independent of the rustfft transforms that generate the fields.
 pub fn fft(data: &mut [(f64, f64)]) {
     let n = data.len();
     if n < 2 {
