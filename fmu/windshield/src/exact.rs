@@ -225,7 +225,6 @@ mod tests {
     #![allow(clippy::unwrap_used)]
     use super::*;
     use crate::load::{Projection, SyntheticLoad, SyntheticSpec};
-    use crate::mapping::Surface;
     use crate::modal::{default_data, DEFAULT_LAYOUT};
 
     fn oscillators(n: usize) -> Vec<Oscillator> {

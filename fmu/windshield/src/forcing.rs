@@ -122,7 +122,6 @@ mod tests {
     #![allow(clippy::unwrap_used)]
     use super::*;
     use crate::load::{Projection, SyntheticSpec};
-    use crate::mapping::Surface;
     use crate::modal::{default_data, DEFAULT_LAYOUT};
 
     /// The rk45 right-hand side on the fused synthetic path, on the general path (Forcing::loads)
