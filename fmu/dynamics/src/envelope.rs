@@ -18,6 +18,8 @@ pub struct EnvelopeCholesky {
     /// Row i's entries are `data[start[i] .. start[i + 1]]`, the diagonal last.
     start: Vec<usize>,
     data: Vec<f64>,
+    /// 1/L_ii: the solves multiply by it (a division's latency sits on their critical path).
+    inv_diag: Vec<f64>,
 }
 
 impl EnvelopeCholesky {
@@ -38,9 +40,10 @@ impl EnvelopeCholesky {
             data.extend_from_slice(&row[row.len() - 1 - off..]);
             start.push(data.len());
         }
-        let mut l = EnvelopeCholesky { first, start, data };
+        let mut l = EnvelopeCholesky { first, start, data, inv_diag: Vec::with_capacity(n) };
         for i in 0..n {
             l.factor_row(i)?;
+            l.inv_diag.push(1.0 / l.data[l.start[i + 1] - 1]);
         }
         Ok(l)
     }
@@ -87,21 +90,21 @@ impl EnvelopeCholesky {
         for (i, w) in self.start.windows(2).enumerate() {
             let (row, rest) = rows.split_at(w[1] - w[0]);
             rows = rest;
-            let (off, diag) = row.split_at(row.len() - 1);
+            let off = &row[..row.len() - 1];
             let (y, fi) = f.split_at_mut(i);
             let mut s = fi[0];
             for (r, y) in off.iter().zip(&y[i - off.len()..]) {
                 s -= r * y;
             }
-            fi[0] = s / diag[0];
+            fi[0] = s * self.inv_diag[i];
         }
         let mut rows = self.data.as_slice();
         for (i, w) in self.start.windows(2).enumerate().rev() {
             let (rest, row) = rows.split_at(rows.len() - (w[1] - w[0]));
             rows = rest;
-            let (off, diag) = row.split_at(row.len() - 1);
+            let off = &row[..row.len() - 1];
             let (y, fi) = f.split_at_mut(i);
-            let xi = fi[0] / diag[0];
+            let xi = fi[0] * self.inv_diag[i];
             fi[0] = xi;
             for (r, y) in off.iter().zip(&mut y[i - off.len()..]) {
                 *y -= r * xi;
@@ -115,8 +118,8 @@ mod tests {
     #![allow(clippy::unwrap_used)]
     use super::*;
 
-    /// The full-band Cholesky and solves (every stored band entry, zeros included): the reference.
-    fn band_solve(a: &SymBand, f: &mut [f64]) {
+    /// The full-band Cholesky factor (every stored band entry, zeros included): the reference.
+    fn band_factor(a: &SymBand) -> nalgebra::DMatrix<f64> {
         let (n, b) = (a.n(), a.bandwidth());
         let mut l = nalgebra::DMatrix::<f64>::zeros(n, n);
         for i in 0..n {
@@ -129,6 +132,12 @@ mod tests {
                 l[(i, j)] = if i == j { s.sqrt() } else { s / l[(j, j)] };
             }
         }
+        l
+    }
+
+    /// Forward and back substitution with the full band of `l`, dividing by the diagonal.
+    fn band_solve(l: &nalgebra::DMatrix<f64>, b: usize, f: &mut [f64]) {
+        let n = f.len();
         for i in 0..n {
             let mut s = f[i];
             for j in i.saturating_sub(b)..i {
@@ -162,15 +171,26 @@ mod tests {
     }
 
     #[test]
-    fn the_envelope_is_smaller_than_the_band_and_solves_bit_for_bit_as_the_band_does() {
+    fn the_envelope_is_smaller_than_the_band_factors_bit_for_bit_and_solves_as_the_band_does() {
         let a = ragged(60);
         let l = EnvelopeCholesky::factor(&a).unwrap();
         assert!(l.stored() < 60 * 8 * 3 / 4, "envelope {} entries", l.stored());
+        let full = band_factor(&a);
+        for i in 0..60 {
+            for j in 0..=i {
+                let stored = if j >= l.first[i] { l.data[l.start[i] + j - l.first[i]] } else { 0.0 };
+                assert_eq!(stored, full[(i, j)], "L[{i},{j}]");
+            }
+        }
         let f: Vec<f64> = (0..60).map(|i| (i as f64 * 1.1).cos() - 0.2).collect();
         let (mut x, mut want) = (f.clone(), f.clone());
         l.solve_in_place(&mut x);
-        band_solve(&a, &mut want);
-        assert_eq!(x, want);
+        band_solve(&full, a.bandwidth(), &mut want);
+        // Multiplying by 1/L_ii instead of dividing rounds differently: a few ulps of the largest x.
+        let scale = want.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        for (xi, wi) in x.iter().zip(&want) {
+            assert!((xi - wi).abs() <= 1e-14 * scale, "{xi} vs {wi}");
+        }
         let mut back = vec![0.0; 60];
         a.mul_vec(&x, &mut back);
         for (r, fi) in back.iter().zip(&f) {
