@@ -1,6 +1,7 @@
 //! railcosim: wind–train–bridge co-simulation with FMI 2.0 units and a master.
 
 pub mod algorithm;
+pub mod decimal;
 pub mod fmi2;
 pub mod logging;
 pub mod package;

@@ -243,14 +243,7 @@ impl<W: Write> Observer for Recorder<W> {
 /// Appends `x` in the shortest text that reads back to the same number (exponent form for very small
 /// and very large magnitudes).
 pub fn push_number(line: &mut String, x: f64) {
-    use std::fmt::Write as _;
-    let a = x.abs();
-    // Writing to a String cannot fail.
-    let _ = if a != 0.0 && a.is_finite() && !(1e-4..1e15).contains(&a) {
-        write!(line, "{x:e}")
-    } else {
-        write!(line, "{x}")
-    };
+    crate::decimal::push_shortest(line, x);
 }
 
 fn csv_field(text: &str) -> String {
