@@ -40,7 +40,12 @@ impl EnvelopeCholesky {
             data.extend_from_slice(&row[row.len() - 1 - off..]);
             start.push(data.len());
         }
-        let mut l = EnvelopeCholesky { first, start, data, inv_diag: Vec::with_capacity(n) };
+        let mut l = EnvelopeCholesky {
+            first,
+            start,
+            data,
+            inv_diag: Vec::with_capacity(n),
+        };
         for i in 0..n {
             l.factor_row(i)?;
             l.inv_diag.push(1.0 / l.data[l.start[i + 1] - 1]);
@@ -85,32 +90,43 @@ impl EnvelopeCholesky {
     pub fn solve_in_place(&self, f: &mut [f64]) {
         let n = self.n();
         let f = &mut f[..n];
-        // Row i of L, its entries left of the diagonal and the diagonal; rows are stored in order.
-        let mut rows = self.data.as_slice();
-        for (i, w) in self.start.windows(2).enumerate() {
-            let (row, rest) = rows.split_at(w[1] - w[0]);
-            rows = rest;
-            let off = &row[..row.len() - 1];
+        for i in 0..n {
             let (y, fi) = f.split_at_mut(i);
-            let mut s = fi[0];
-            for (r, y) in off.iter().zip(&y[i - off.len()..]) {
-                s -= r * y;
-            }
-            fi[0] = s * self.inv_diag[i];
+            // y_i = (f_i − Σ_j L_ij·y_j)/L_ii over row i's stored columns.
+            fi[0] = sub_dot(fi[0], self.off_diagonal(i), &y[self.first[i]..]) * self.inv_diag[i];
         }
-        let mut rows = self.data.as_slice();
-        for (i, w) in self.start.windows(2).enumerate().rev() {
-            let (rest, row) = rows.split_at(rows.len() - (w[1] - w[0]));
-            rows = rest;
-            let off = &row[..row.len() - 1];
+        for i in (0..n).rev() {
             let (y, fi) = f.split_at_mut(i);
+            // x_i = y_i/L_ii, then y_j −= L_ij·x_i (column i of Lᵀ).
             let xi = fi[0] * self.inv_diag[i];
             fi[0] = xi;
-            for (r, y) in off.iter().zip(&mut y[i - off.len()..]) {
+            for (y, r) in y[self.first[i]..].iter_mut().zip(self.off_diagonal(i)) {
                 *y -= r * xi;
             }
         }
     }
+
+    /// Row i of L left of the diagonal (columns `first[i] .. i`).
+    #[inline(always)]
+    fn off_diagonal(&self, i: usize) -> &[f64] {
+        &self.data[self.start[i]..self.start[i + 1] - 1]
+    }
+}
+
+/// s − Σ r_k·y_k, subtracted in order of k (the sequential sum, in blocks of [`LANES`]).
+#[inline(always)]
+fn sub_dot(mut s: f64, r: &[f64], y: &[f64]) -> f64 {
+    let (r_blocks, r_rest) = r.as_chunks::<LANES>();
+    let (y_blocks, y_rest) = y.as_chunks::<LANES>();
+    for (r, y) in r_blocks.iter().zip(y_blocks) {
+        for k in 0..LANES {
+            s -= r[k] * y[k];
+        }
+    }
+    for (r, y) in r_rest.iter().zip(y_rest) {
+        s -= r * y;
+    }
+    s
 }
 
 #[cfg(test)]
@@ -135,18 +151,20 @@ mod tests {
         l
     }
 
-    /// Forward and back substitution with the full band of `l`, dividing by the diagonal.
-    fn band_solve(l: &nalgebra::DMatrix<f64>, b: usize, f: &mut [f64]) {
+    /// Forward and back substitution with the full band of `l`, dividing by the diagonal or (the
+    /// envelope's operations) multiplying by its reciprocal.
+    fn band_solve(l: &nalgebra::DMatrix<f64>, b: usize, f: &mut [f64], reciprocal: bool) {
         let n = f.len();
+        let pivot = |s: f64, d: f64| if reciprocal { s * (1.0 / d) } else { s / d };
         for i in 0..n {
             let mut s = f[i];
             for j in i.saturating_sub(b)..i {
                 s -= l[(i, j)] * f[j];
             }
-            f[i] = s / l[(i, i)];
+            f[i] = pivot(s, l[(i, i)]);
         }
         for i in (0..n).rev() {
-            let xi = f[i] / l[(i, i)];
+            let xi = pivot(f[i], l[(i, i)]);
             f[i] = xi;
             for j in i.saturating_sub(b)..i {
                 f[j] -= l[(i, j)] * xi;
@@ -178,14 +196,22 @@ mod tests {
         let full = band_factor(&a);
         for i in 0..60 {
             for j in 0..=i {
-                let stored = if j >= l.first[i] { l.data[l.start[i] + j - l.first[i]] } else { 0.0 };
+                let stored = if j >= l.first[i] {
+                    l.data[l.start[i] + j - l.first[i]]
+                } else {
+                    0.0
+                };
                 assert_eq!(stored, full[(i, j)], "L[{i},{j}]");
             }
         }
         let f: Vec<f64> = (0..60).map(|i| (i as f64 * 1.1).cos() - 0.2).collect();
         let (mut x, mut want) = (f.clone(), f.clone());
         l.solve_in_place(&mut x);
-        band_solve(&full, a.bandwidth(), &mut want);
+        band_solve(&full, a.bandwidth(), &mut want, false);
+        // The same operations over the full band (its extra entries exact zeros): the same bits.
+        let mut same = f.clone();
+        band_solve(&full, a.bandwidth(), &mut same, true);
+        assert_eq!(x, same);
         // Multiplying by 1/L_ii instead of dividing rounds differently: a few ulps of the largest x.
         let scale = want.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         for (xi, wi) in x.iter().zip(&want) {
