@@ -1686,22 +1686,27 @@ fn cycle(u: &UnitFiles, b: &Binding, steps: usize) {
 const VALGRIND_CYCLES: usize = 20;
 const CYCLE_STEPS: usize = 5;
 
+/// A child process's unit, library and cycle count from `{prefix}_ROOT`, `{prefix}_ID` and
+/// `{prefix}_CYCLES` (default `cycles`); `None` unless a parent set the first two.
+fn child_unit(prefix: &str, cycles: usize) -> Option<(UnitFiles, Binding, usize)> {
+    let root = std::env::var_os(format!("{prefix}_ROOT"))?;
+    let id = std::env::var_os(format!("{prefix}_ID"))?;
+    let cycles = std::env::var(format!("{prefix}_CYCLES"))
+        .ok()
+        .and_then(|c| c.parse().ok())
+        .unwrap_or(cycles);
+    let u = UnitFiles::from_root(&id.to_string_lossy(), Path::new(&root));
+    let b = Binding::load(&u.library()).unwrap();
+    Some((u, b, cycles))
+}
+
 /// The child side of [`no_definitely_lost_bytes_under_valgrind`]: does nothing unless the parent set
 /// `RAILCOSIM_LEAK_ROOT`.
 #[test]
 fn leak_cycles_child() {
-    let (Some(root), Some(id)) = (
-        std::env::var_os("RAILCOSIM_LEAK_ROOT"),
-        std::env::var_os("RAILCOSIM_LEAK_ID"),
-    ) else {
+    let Some((u, b, cycles)) = child_unit("RAILCOSIM_LEAK", VALGRIND_CYCLES) else {
         return;
     };
-    let cycles: usize = std::env::var("RAILCOSIM_LEAK_CYCLES")
-        .ok()
-        .and_then(|c| c.parse().ok())
-        .unwrap_or(VALGRIND_CYCLES);
-    let u = UnitFiles::from_root(&id.to_string_lossy(), Path::new(&root));
-    let b = Binding::load(&u.library()).unwrap();
     for _ in 0..cycles {
         cycle(&u, &b, CYCLE_STEPS);
     }
@@ -1843,18 +1848,9 @@ const RSS_BOUND_KIB: u64 = 128;
 /// own and prints VmRSS at every window's end; does nothing unless the parent set `RAILCOSIM_RSS_ROOT`.
 #[test]
 fn rss_cycles_child() {
-    let (Some(root), Some(id)) = (
-        std::env::var_os("RAILCOSIM_RSS_ROOT"),
-        std::env::var_os("RAILCOSIM_RSS_ID"),
-    ) else {
+    let Some((u, b, cycles)) = child_unit("RAILCOSIM_RSS", RSS_CYCLES) else {
         return;
     };
-    let cycles: usize = std::env::var("RAILCOSIM_RSS_CYCLES")
-        .ok()
-        .and_then(|c| c.parse().ok())
-        .unwrap_or(RSS_CYCLES);
-    let u = UnitFiles::from_root(&id.to_string_lossy(), Path::new(&root));
-    let b = Binding::load(&u.library()).unwrap();
     for _ in 0..RSS_WARMUP {
         cycle(&u, &b, CYCLE_STEPS);
     }
