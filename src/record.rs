@@ -4,6 +4,7 @@
 use std::io::Write;
 
 use crate::algorithm::{Coupled, Observer, RunError, StepStats};
+use crate::decimal::push_shortest;
 use crate::fmi2::{BaseType, Causality};
 use crate::report::table::{split_header, ResultTable, Series};
 use crate::system::Resolved;
@@ -202,7 +203,7 @@ impl<W: Write> Observer for Recorder<W> {
             return Ok(());
         }
         self.line.clear();
-        push_number(&mut self.line, t);
+        push_shortest(&mut self.line, t);
         if self.iterations {
             self.line.push_str(&format!(",{}", stats.iterations));
         }
@@ -220,7 +221,7 @@ impl<W: Write> Observer for Recorder<W> {
         for c in &self.columns {
             let x = coupled.value(c.unit, c.base, c.slot);
             self.line.push(',');
-            push_number(&mut self.line, x);
+            push_shortest(&mut self.line, x);
             keep(x);
         }
         self.line.push('\n');
@@ -238,12 +239,6 @@ impl<W: Write> Observer for Recorder<W> {
         self.out.flush()?;
         Ok(())
     }
-}
-
-/// Appends `x` in the shortest text that reads back to the same number (exponent form for very small
-/// and very large magnitudes).
-pub fn push_number(line: &mut String, x: f64) {
-    crate::decimal::push_shortest(line, x);
 }
 
 fn csv_field(text: &str) -> String {
