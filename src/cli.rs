@@ -50,6 +50,15 @@ impl From<PredictorName> for Predictor {
     }
 }
 
+/// How the quasi-Newton update mixes in the residual its columns do not explain.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum MixingName {
+    /// Plain IQN-ILS: factor 1.
+    Plain,
+    /// At a step's first update, 1/(1 − μ) with μ the map's gain along the last step's first secant.
+    Adaptive,
+}
+
 /// What a numerical fault does.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum OnFaultName {
@@ -121,6 +130,9 @@ pub struct RunArgs {
     /// Relaxation updates even where the system asks for quasi-Newton ones (iterative).
     #[arg(long, conflicts_with = "quasi_newton")]
     pub no_quasi_newton: bool,
+    /// Mixing of the residual the quasi-Newton columns do not explain (iterative) [default: the system's, else plain].
+    #[arg(long, value_enum)]
+    pub mixing: Option<MixingName>,
     /// Iterate with all units stepping from the same guesses instead of one after another (iterative).
     #[arg(long)]
     pub jacobi_sweeps: bool,

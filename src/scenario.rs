@@ -87,6 +87,8 @@ pub struct RunSpec {
     pub predictor: Option<String>,
     /// IQN-ILS updates reusing the secant columns of this many past steps (iterative).
     pub quasi_newton: Option<u32>,
+    /// Mixing of the residual the quasi-Newton columns do not explain: `plain` or `adaptive`.
+    pub mixing: Option<String>,
     /// Stepping order (component names).
     #[serde(default)]
     pub order: Vec<String>,
@@ -221,6 +223,7 @@ fn merge_run(base: RunSpec, over: RunSpec) -> RunSpec {
         max_iterations: over.max_iterations.or(base.max_iterations),
         predictor: over.predictor.or(base.predictor),
         quasi_newton: over.quasi_newton.or(base.quasi_newton),
+        mixing: over.mixing.or(base.mixing),
         order: list(base.order, over.order),
         iterate: list(base.iterate, over.iterate),
         record: list(base.record, over.record),
@@ -334,6 +337,7 @@ impl Scenario {
                 max_iterations: run.max_iterations,
                 predictor: run.predictor.clone(),
                 quasi_newton: run.quasi_newton,
+                mixing: run.mixing.clone(),
                 order: run.order.clone(),
                 iterate: run.iterate.clone(),
                 record: run.record.clone(),

@@ -145,6 +145,8 @@ pub struct RunDefaults {
     pub predictor: Option<String>,
     /// Interface quasi-Newton (IQN-ILS) updates reusing the secant columns of this many past steps.
     pub quasi_newton: Option<u32>,
+    /// Mixing of the residual the quasi-Newton columns do not explain: `plain` or `adaptive`.
+    pub mixing: Option<String>,
     /// Stepping order, component names.
     pub order: Vec<String>,
     /// The strongly coupled group (iterative): component names; empty = every component.

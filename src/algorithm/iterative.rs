@@ -156,9 +156,11 @@ impl Iterative {
     }
 
     /// The same coupling with IQN-ILS updates reusing the last `reuse` macro steps' secant columns
-    /// (the relaxation factor still makes the first update of a run).
-    pub fn with_quasi_newton(mut self, reuse: usize) -> Iterative {
-        self.quasi_newton = Some(QuasiNewton::new(reuse));
+    /// (the relaxation factor still makes the first update of a run), with `adaptive` mixing of the
+    /// residual the columns do not explain (module `quasi_newton`).
+    pub fn with_quasi_newton(mut self, reuse: usize, adaptive: bool) -> Iterative {
+        let qn = QuasiNewton::new(reuse);
+        self.quasi_newton = Some(if adaptive { qn.with_adaptive_mixing() } else { qn });
         self
     }
 

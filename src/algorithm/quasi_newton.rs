@@ -8,6 +8,13 @@
 //! so values in different units count alike. Dependent columns (the newest kept first) are dropped in the QR
 //! factorisation (modified Gram–Schmidt).
 //!
+//! Adaptive mixing (optional): the residual the columns do not explain, r + ΔR·α, is plain-iterated
+//! by IQN-ILS (factor 1). Where the map's gain along the guess's error is nearly a scalar μ
+//! (x̃ − x* ≈ μ·(x − x*)), the factor β = 1/(1 − μ) lands on the fixed point instead: Anderson
+//! acceleration's mixing parameter (Walker & Ni, SIAM J. Numer. Anal. 49, 2011). β is the gain
+//! along each step's first secant, Δr ≈ (μ − 1)·Δx with Δx = Δx̃ − Δr, and is used at the next
+//! steps' first update (before the step has a secant of its own).
+//!
 //! The columns are taken newest first, so a new column changes the whole factorisation; but a new
 //! macro step only drops the oldest step's columns from the end of the sequence, and Gram–Schmidt
 //! treats each column from the ones before it alone: the step's first update reuses the factorisation
@@ -44,7 +51,16 @@ pub struct QuasiNewton {
     out: Vec<f64>,
     /// Buffers of columns no longer used.
     spare: Vec<Vec<f64>>,
+    /// Adaptive mixing of the unexplained residual at a step's first update (module docs).
+    adaptive: bool,
+    /// The mixing factor β = 1/(1 − μ) from the last step's first secant, once known.
+    beta: Option<f64>,
+    /// The weighted residual the columns do not explain, r + V·α.
+    unexplained: Vec<f64>,
 }
+
+/// The range β is kept to: 0.5 is μ → −1 (the limit of a convergent map), 2 is μ = 0.5.
+const BETA_RANGE: (f64, f64) = (0.5, 2.0);
 
 /// Modified Gram–Schmidt QR of the independent columns among the first `seen` of the sequence.
 #[derive(Debug, Clone, Default)]
@@ -148,6 +164,17 @@ impl QuasiNewton {
         }
     }
 
+    /// The same with adaptive mixing of the residual the columns do not explain (module docs).
+    pub fn with_adaptive_mixing(mut self) -> QuasiNewton {
+        self.adaptive = true;
+        self
+    }
+
+    /// The mixing factor β of the next step's first update (None: not estimated, or not adaptive).
+    pub fn mixing(&self) -> Option<f64> {
+        self.beta.filter(|_| self.adaptive)
+    }
+
     /// A new macro step: this step's columns go to the reused ones.
     pub fn start_step(&mut self) {
         let v = std::mem::take(&mut self.v);
@@ -171,7 +198,8 @@ impl QuasiNewton {
 
     /// The next guess from the last one's x̃ and residual r = x̃ − guess, each value weighted by
     /// 1/`tolerance` (its convergence tolerance); `omega` relaxes the first update when no columns
-    /// are known. Weights are fixed at the step's first call.
+    /// are known (β instead once adaptive mixing has estimated it). Weights are fixed at the step's
+    /// first call.
     pub fn update(&mut self, guess: &mut [f64], x_tilde: &[f64], r: &[f64], tolerance: &[f64], omega: f64) {
         let n = guess.len();
         if self.weights.len() != n {
@@ -192,6 +220,9 @@ impl QuasiNewton {
             let mut dw = self.spare.pop().unwrap_or_default();
             dw.clear();
             dw.extend(x_tilde.iter().zip(&self.previous_x).map(|(a, b)| a - b));
+            if self.adaptive && self.v.is_empty() {
+                self.estimate_mixing(&dv, &dw);
+            }
             self.v.push(dv);
             self.w.push(dw);
             // The new column comes first: everything is factorised again.
@@ -200,6 +231,8 @@ impl QuasiNewton {
         self.previous_r.clone_from(&self.rw);
         self.previous_x.clear();
         self.previous_x.extend_from_slice(x_tilde);
+        // β mixes the step's first update only: later ones have the step's own secants.
+        let beta = self.mixing().filter(|_| self.v.is_empty());
         self.has_previous = true;
         let factor = &mut self.factor;
         for (v, _) in sequence(&self.v, &self.w, &self.old).skip(factor.seen) {
@@ -221,10 +254,49 @@ impl QuasiNewton {
             for ((g, x), d) in guess.iter_mut().zip(x_tilde).zip(&self.out) {
                 *g = x + d;
             }
+            if let Some(beta) = beta {
+                self.mix_unexplained(guess, beta);
+            }
         } else {
+            let omega = beta.unwrap_or(omega);
             for (g, r) in guess.iter_mut().zip(r) {
                 *g += omega * r;
             }
+        }
+    }
+
+    /// Adds (β − 1)·(r + ΔR·α) to the guess x̃ + W·α (Anderson mixing; weighted residuals back to
+    /// values by the tolerances).
+    fn mix_unexplained(&mut self, guess: &mut [f64], beta: f64) {
+        let factor = &self.factor;
+        self.unexplained.clone_from(&self.rw);
+        let mut kept = factor.kept.iter().zip(&factor.alpha).peekable();
+        for (position, (v, _)) in sequence(&self.v, &self.w, &self.old).enumerate() {
+            let Some(&(&p, &a)) = kept.peek() else { break };
+            if p == position {
+                for (e, x) in self.unexplained.iter_mut().zip(v) {
+                    *e += a * x;
+                }
+                kept.next();
+            }
+        }
+        for ((g, e), w) in guess.iter_mut().zip(&self.unexplained).zip(&self.weights) {
+            *g += (beta - 1.0) * e / w;
+        }
+    }
+
+    /// β = 1/(1 − μ) from a step's first secant (weighted Δr, Δx̃): the gain along Δx = Δx̃ − Δr by
+    /// least squares of Δr ≈ (μ − 1)·Δx; kept to [`BETA_RANGE`], unchanged if not finite or μ ≥ 1.
+    fn estimate_mixing(&mut self, dv: &[f64], dw: &[f64]) {
+        let (mut rx, mut xx) = (0.0, 0.0);
+        for ((dr, dxt), w) in dv.iter().zip(dw).zip(&self.weights) {
+            let dx = w * dxt - dr;
+            rx += dr * dx;
+            xx += dx * dx;
+        }
+        let beta = -xx / rx;
+        if beta.is_finite() && beta > 0.0 {
+            self.beta = Some(beta.clamp(BETA_RANGE.0, BETA_RANGE.1));
         }
     }
 }
@@ -457,5 +529,124 @@ mod tests {
         // α = −3 on the first column only: W·α = (−6, 0).
         assert_eq!(out, vec![-6.0, 0.0]);
         assert!(least_squares(&[(&vec![0.0, 0.0], &w1)], &[1.0, 1.0]).is_none());
+    }
+
+    /// One sweep of x̃ = μ·x + b per value (a scalar gain μ) and, unless converged (as the iteration
+    /// stops there), the update.
+    fn scalar_sweep(qn: &mut QuasiNewton, x: &mut [f64], mu: f64, b: &[f64], tol: &[f64]) {
+        let xt: Vec<f64> = x.iter().zip(b).map(|(x, b)| mu * x + b).collect();
+        let r: Vec<f64> = xt.iter().zip(x.iter()).map(|(a, g)| a - g).collect();
+        if r.iter().any(|v| v.abs() > 1e-12) {
+            qn.update(x, &xt, &r, tol, 1.0);
+        }
+    }
+
+    /// With a scalar gain μ the map's fixed point is b/(1 − μ): from the second step on, adaptive
+    /// mixing makes the first update land on it (β = 1/(1 − μ) from the first step's secant), with
+    /// or without reused columns; plain IQN-ILS misses it by the gain times the unexplained part.
+    #[test]
+    fn adaptive_mixing_lands_on_a_scalar_gain_fixed_point() {
+        let (n, mu) = (6, -0.3);
+        let tol: Vec<f64> = (0..n).map(|i| 1e-3 * (1.0 + i as f64)).collect();
+        for reuse in [0, 2] {
+            let (mut adaptive, mut plain) = (
+                QuasiNewton::new(reuse).with_adaptive_mixing(),
+                QuasiNewton::new(reuse),
+            );
+            let mut seed = 3;
+            let (mut xa, mut xp) = (vec![0.0; n], vec![0.0; n]);
+            for step in 0..4 {
+                let b: Vec<f64> = (0..n).map(|_| noise(&mut seed)).collect();
+                adaptive.start_step();
+                plain.start_step();
+                scalar_sweep(&mut adaptive, &mut xa, mu, &b, &tol);
+                scalar_sweep(&mut plain, &mut xp, mu, &b, &tol);
+                let miss = |x: &[f64]| {
+                    x.iter()
+                        .zip(&b)
+                        .fold(0.0f64, |m, (x, b)| m.max((x - b / (1.0 - mu)).abs()))
+                };
+                if step > 0 {
+                    assert!(
+                        miss(&xa) < 1e-14,
+                        "reuse {reuse}, step {step}: adaptive misses by {}",
+                        miss(&xa)
+                    );
+                    assert!(
+                        miss(&xp) > 1e-3,
+                        "reuse {reuse}, step {step}: plain misses by {}",
+                        miss(&xp)
+                    );
+                }
+                for _ in 0..3 {
+                    scalar_sweep(&mut adaptive, &mut xa, mu, &b, &tol);
+                    scalar_sweep(&mut plain, &mut xp, mu, &b, &tol);
+                }
+            }
+        }
+    }
+
+    /// β is 1/(1 − μ) of the first secant, kept to [0.5, 2], and not taken from a map with μ ≥ 1.
+    #[test]
+    fn the_mixing_factor_is_one_over_one_minus_the_gain() {
+        for (mu, want) in [
+            (-0.3, Some(1.0 / 1.3)),
+            (0.4, Some(1.0 / 0.6)),
+            (0.8, Some(2.0)),
+            (-3.0, Some(0.5)),
+            (1.5, None),
+        ] {
+            let mut qn = QuasiNewton::new(1).with_adaptive_mixing();
+            qn.start_step();
+            let b = [0.5, -1.0, 2.0];
+            let mut x = vec![0.0; 3];
+            scalar_sweep(&mut qn, &mut x, mu, &b, &[1e-2, 1.0, 3.0]);
+            assert_eq!(qn.mixing(), None, "μ = {mu}: no secant yet");
+            scalar_sweep(&mut qn, &mut x, mu, &b, &[1e-2, 1.0, 3.0]);
+            match (qn.mixing(), want) {
+                (Some(beta), Some(want)) => {
+                    assert!((beta - want).abs() < 1e-12, "μ = {mu}: β = {beta}, want {want}")
+                }
+                (got, want) => assert_eq!(got, want, "μ = {mu}"),
+            }
+        }
+        assert_eq!(QuasiNewton::new(1).mixing(), None);
+    }
+
+    /// Adaptive mixing changes a step's first update only: the later ones are plain IQN-ILS's, bit for
+    /// bit, on a map that is not a scalar gain.
+    #[test]
+    fn adaptive_mixing_leaves_the_later_updates_alone() {
+        let n = 8;
+        let (mut adaptive, mut plain) = (QuasiNewton::new(1).with_adaptive_mixing(), QuasiNewton::new(1));
+        let mut seed = 11;
+        let x0: Vec<f64> = (0..n).map(|_| noise(&mut seed)).collect();
+        for step in 0..3 {
+            adaptive.start_step();
+            plain.start_step();
+            // The same guess into both at the step's second sweep: the first updates differ once β is known.
+            let mut xs = [x0.clone(), x0.clone()];
+            for (k, x) in xs.iter_mut().enumerate() {
+                let qn = if k == 0 { &mut adaptive } else { &mut plain };
+                for sweep in 0..3 {
+                    if sweep == 1 {
+                        x.clone_from(&x0.iter().map(|v| 0.9 * v).collect());
+                    }
+                    // A contraction (gain ≈ −0.3, so β is estimated), not a scalar one.
+                    let xt: Vec<f64> = (0..n)
+                        .map(|i| {
+                            let (j, k) = ((i + 1) % n, (i + 5) % n);
+                            -0.3 * x[i] + 0.2 * x[j] - 0.1 * x[k]
+                                + 0.05 * x[j] * x[j]
+                                + (i + step) as f64 * 0.1
+                        })
+                        .collect();
+                    let r: Vec<f64> = xt.iter().zip(x.iter()).map(|(a, b)| a - b).collect();
+                    qn.update(x, &xt, &r, &tolerance(&xt, 1e-3, 1e-2), 0.5);
+                }
+            }
+            assert_eq!(xs[0], xs[1], "step {step}");
+        }
+        assert!(adaptive.mixing().is_some());
     }
 }

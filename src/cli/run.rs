@@ -15,7 +15,7 @@ use railcosim::fmi2::{DefaultExperiment, Fmu, Value};
 use railcosim::record::Recorder;
 use railcosim::system::System;
 
-use super::{AlgorithmName, PredictorName, RunArgs};
+use super::{AlgorithmName, MixingName, PredictorName, RunArgs};
 use crate::error_chain;
 
 /// The scenarios the main job runs, in order (the first is the one with the barrier).
@@ -260,6 +260,8 @@ fn iterative(
         (false, Some(reuse)) => Some(reuse),
         (false, None) => defaults.quasi_newton.map(|n| n as usize),
     };
+    let mixing =
+        choice(args.mixing, defaults.mixing.as_deref(), "mixing", system)?.unwrap_or(MixingName::Plain);
     let it = Iterative::new(IterativeOptions {
         atol: args.atol.or(defaults.atol).unwrap_or(1e-10),
         rtol: args.tolerance.or(defaults.rtol).unwrap_or(1e-8),
@@ -281,7 +283,7 @@ fn iterative(
     .with_predictor(predictor.into())
     .with_threads(args.threads);
     Ok(match quasi_newton {
-        Some(reuse) => it.with_quasi_newton(reuse),
+        Some(reuse) => it.with_quasi_newton(reuse, mixing == MixingName::Adaptive),
         None => it,
     })
 }

@@ -103,6 +103,7 @@ fn run_defaults(attrs: &[(String, String)]) -> Result<RunDefaults, String> {
         max_iterations: whole("maxIterations")?,
         predictor: attr(attrs, "predictor").map(String::from),
         quasi_newton: whole("quasiNewton")?,
+        mixing: attr(attrs, "mixing").map(String::from),
         order: list("order", ','),
         iterate: list("iterate", ','),
         record: list("record", ' '),
@@ -134,6 +135,9 @@ fn run_element(run: &RunDefaults) -> String {
     }
     if let Some(n) = run.quasi_newton {
         put("quasiNewton", n.to_string());
+    }
+    if let Some(m) = &run.mixing {
+        put("mixing", m.clone());
     }
     if !run.order.is_empty() {
         put("order", run.order.join(","));

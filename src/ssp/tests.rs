@@ -29,6 +29,7 @@ fn round_trip_in_text() {
         max_iterations: Some(30),
         predictor: Some("linear".into()),
         quasi_newton: Some(2),
+        mixing: Some("adaptive".into()),
         order: vec!["b".into(), "a".into()],
         iterate: vec!["a".into(), "b".into()],
         record: vec!["a.x".into(), "b.*".into()],
