@@ -239,6 +239,37 @@ fn run_takes_the_iteration_predictor() {
     for (a, b) in last(&relaxed).iter().zip(last(&quasi_newton)) {
         assert!((a - b).abs() <= 1e-7 * a.abs().max(1e-3), "{a} vs {b}");
     }
+    // Adaptive mixing changes the iterates (here the one iterated value, without reused secants that
+    // would explain all of it), not the values they converge to; it needs quasi-Newton updates.
+    let own = run("constant", &["--tolerance", "1e-9", "--quasi-newton", "0"]);
+    let mixed = run(
+        "constant",
+        &[
+            "--tolerance",
+            "1e-9",
+            "--quasi-newton",
+            "0",
+            "--mixing",
+            "adaptive",
+        ],
+    );
+    assert_ne!(own, mixed, "--mixing adaptive changed nothing");
+    for (a, b) in last(&relaxed).iter().zip(last(&mixed)) {
+        assert!((a - b).abs() <= 1e-7 * a.abs().max(1e-3), "{a} vs {b}");
+    }
+    let out = railcosim(&[
+        "run",
+        ssd.to_str().unwrap(),
+        "--algorithm",
+        "iterative",
+        "--mixing",
+        "adaptive",
+    ]);
+    let text = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !out.status.success() && text.contains("add --quasi-newton"),
+        "{text}"
+    );
     let out = railcosim(&["run", ssd.to_str().unwrap(), "--predictor", "cubic"]);
     let text = String::from_utf8_lossy(&out.stderr);
     assert!(

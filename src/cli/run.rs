@@ -262,6 +262,13 @@ fn iterative(
     };
     let mixing =
         choice(args.mixing, defaults.mixing.as_deref(), "mixing", system)?.unwrap_or(MixingName::Plain);
+    if mixing == MixingName::Adaptive && quasi_newton.is_none() {
+        let what = "mixing \"adaptive\" applies to quasi-Newton updates only";
+        if args.mixing.is_some() {
+            return Err(format!("{what}: add --quasi-newton STEPS"));
+        }
+        log::warn!("{}: {what}; without them it has no effect", system.origin);
+    }
     let it = Iterative::new(IterativeOptions {
         atol: args.atol.or(defaults.atol).unwrap_or(1e-10),
         rtol: args.tolerance.or(defaults.rtol).unwrap_or(1e-8),
