@@ -231,6 +231,52 @@ impl Iterative {
         self.after.step(coupled, t, h)
     }
 
+    /// The residuals r = x̃ − guess and their tolerances atol + rtol·|value| (into `residual`,
+    /// `tolerance`); the largest scaled change |r|/tolerance (∞ if one is NaN: ∞ − ∞, ∞/∞ is no
+    /// convergence) and the largest |r| (∞ if one is not finite). Maxima in lanes: the same numbers
+    /// in any order.
+    fn residuals(&mut self) -> (f64, f64) {
+        const LANES: usize = 4;
+        let n = self.x_tilde.len();
+        let (atol, rtol) = (self.options.atol, self.options.rtol);
+        let peak_scale = self.options.scale == ToleranceScale::Peak;
+        self.peak.resize(n, 0.0);
+        self.residual.resize(n, 0.0);
+        self.tolerance.resize(n, 0.0);
+        let (mut scaled, mut change) = ([0.0f64; LANES], [0.0f64; LANES]);
+        let (mut nan, mut infinite) = ([false; LANES], [false; LANES]);
+        let values = self
+            .x_tilde
+            .iter()
+            .zip(&self.guess)
+            .zip(&self.peak)
+            .zip(self.residual.iter_mut().zip(self.tolerance.iter_mut()));
+        for (k, (((&new, &g), &peak), (r_out, tolerance))) in values.enumerate() {
+            let r = new - g;
+            let magnitude = if peak_scale {
+                new.abs().max(peak)
+            } else {
+                new.abs()
+            };
+            *r_out = r;
+            *tolerance = atol + rtol * magnitude;
+            let s = r.abs() / *tolerance;
+            let lane = k % LANES;
+            nan[lane] |= s.is_nan();
+            infinite[lane] |= !r.is_finite();
+            scaled[lane] = scaled[lane].max(s);
+            change[lane] = change[lane].max(r.abs());
+        }
+        let max = |a: [f64; LANES], bad: [bool; LANES]| {
+            if bad.contains(&true) {
+                f64::INFINITY
+            } else {
+                a.into_iter().fold(0.0, f64::max)
+            }
+        };
+        (max(scaled, nan), max(change, infinite))
+    }
+
     /// A diverging step: [`RunError::Diverged`], or (continue) one explicit sweep from the first
     /// guesses after restoring the states.
     fn diverged(
@@ -364,12 +410,7 @@ impl Algorithm for Iterative {
 
     fn step(&mut self, coupled: &mut Coupled, t: f64, h: f64) -> Result<StepStats, RunError> {
         let fail = |e| RunError::unit(t, e);
-        let (atol, rtol, aitken, max_iterations) = (
-            self.options.atol,
-            self.options.rtol,
-            self.options.aitken,
-            self.options.max_iterations,
-        );
+        let (aitken, max_iterations) = (self.options.aitken, self.options.max_iterations);
         for &u in &self.members {
             coupled.slots[u].save().map_err(fail)?;
         }
@@ -392,34 +433,9 @@ impl Algorithm for Iterative {
             iterations += 1;
             self.sweep(coupled, t, h)?;
             std::mem::swap(&mut self.residual, &mut self.previous_residual);
-            self.residual.clear();
             coupled.route_values(&self.routes, &mut self.x_tilde);
-            residual = 0.0;
-            let mut change: f64 = 0.0;
-            self.peak.resize(self.x_tilde.len(), 0.0);
-            self.tolerance.clear();
-            for ((&new, &g), &peak) in self.x_tilde.iter().zip(&self.guess).zip(&self.peak) {
-                let r = new - g;
-                self.residual.push(r);
-                let magnitude = match self.options.scale {
-                    ToleranceScale::Value => new.abs(),
-                    ToleranceScale::Peak => new.abs().max(peak),
-                };
-                let tolerance = atol + rtol * magnitude;
-                self.tolerance.push(tolerance);
-                let scaled = r.abs() / tolerance;
-                // A NaN change (∞ − ∞, ∞/∞) is no convergence: f64::max would drop it.
-                residual = if scaled.is_nan() {
-                    f64::INFINITY
-                } else {
-                    residual.max(scaled)
-                };
-                change = if r.is_finite() {
-                    change.max(r.abs())
-                } else {
-                    f64::INFINITY
-                };
-            }
+            let (scaled, change) = self.residuals();
+            residual = scaled;
             if residual <= 1.0 {
                 for (p, x) in self.peak.iter_mut().zip(&self.x_tilde) {
                     *p = p.max(x.abs());
