@@ -11,9 +11,9 @@
 //! Adaptive mixing (optional): the residual the columns do not explain, r + ΔR·α, is plain-iterated
 //! by IQN-ILS (factor 1). Where the map's gain along the guess's error is nearly a scalar μ
 //! (x̃ − x* ≈ μ·(x − x*)), the factor β = 1/(1 − μ) lands on the fixed point instead: Anderson
-//! acceleration's mixing parameter (Walker & Ni, SIAM J. Numer. Anal. 49, 2011). β is the gain
-//! along each step's first secant, Δr ≈ (μ − 1)·Δx with Δx = Δx̃ − Δr, and is used at the next
-//! steps' first update (before the step has a secant of its own).
+//! acceleration's mixing parameter (Walker & Ni, SIAM J. Numer. Anal. 49, 2011). μ is estimated
+//! along each step's first secant, Δr ≈ (μ − 1)·Δx with Δx = Δx̃ − Δr, and β is used at the next
+//! step's first update (before that step has a secant of its own).
 //!
 //! The columns are taken newest first, so a new column changes the whole factorisation; but a new
 //! macro step only drops the oldest step's columns from the end of the sequence, and Gram–Schmidt
