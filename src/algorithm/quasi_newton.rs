@@ -122,6 +122,20 @@ impl Factor {
         self.kept.push(position);
     }
 
+    /// Adds Σ α_k·column_k over the kept columns to `out`, the columns given in sequence order.
+    fn add_combination<'a>(&self, columns: impl Iterator<Item = &'a Vec<f64>>, out: &mut [f64]) {
+        let mut kept = self.kept.iter().zip(&self.alpha).peekable();
+        for (position, column) in columns.enumerate() {
+            let Some(&(&p, &a)) = kept.peek() else { break };
+            if p == position {
+                for (o, x) in out.iter_mut().zip(column) {
+                    *o += a * x;
+                }
+                kept.next();
+            }
+        }
+    }
+
     /// α minimising |V·α + r| over the kept columns (R·α = −Qᵀr); false if none is kept.
     fn solve(&mut self, r: &[f64]) -> bool {
         let m = self.q.len();
@@ -241,16 +255,8 @@ impl QuasiNewton {
         if factor.solve(&self.rw) {
             self.out.clear();
             self.out.resize(n, 0.0);
-            let mut kept = factor.kept.iter().zip(&factor.alpha).peekable();
-            for (position, (_, w)) in sequence(&self.v, &self.w, &self.old).enumerate() {
-                let Some(&(&p, &a)) = kept.peek() else { break };
-                if p == position {
-                    for (o, x) in self.out.iter_mut().zip(w) {
-                        *o += a * x;
-                    }
-                    kept.next();
-                }
-            }
+            let w = sequence(&self.v, &self.w, &self.old).map(|(_, w)| w);
+            factor.add_combination(w, &mut self.out);
             for ((g, x), d) in guess.iter_mut().zip(x_tilde).zip(&self.out) {
                 *g = x + d;
             }
@@ -268,18 +274,9 @@ impl QuasiNewton {
     /// Adds (β − 1)·(r + ΔR·α) to the guess x̃ + W·α (Anderson mixing; weighted residuals back to
     /// values by the tolerances).
     fn mix_unexplained(&mut self, guess: &mut [f64], beta: f64) {
-        let factor = &self.factor;
         self.unexplained.clone_from(&self.rw);
-        let mut kept = factor.kept.iter().zip(&factor.alpha).peekable();
-        for (position, (v, _)) in sequence(&self.v, &self.w, &self.old).enumerate() {
-            let Some(&(&p, &a)) = kept.peek() else { break };
-            if p == position {
-                for (e, x) in self.unexplained.iter_mut().zip(v) {
-                    *e += a * x;
-                }
-                kept.next();
-            }
-        }
+        let v = sequence(&self.v, &self.w, &self.old).map(|(v, _)| v);
+        self.factor.add_combination(v, &mut self.unexplained);
         for ((g, e), w) in guess.iter_mut().zip(&self.unexplained).zip(&self.weights) {
             *g += (beta - 1.0) * e / w;
         }
