@@ -11,26 +11,34 @@ use crate::system::Resolved;
 
 /// Whether `name` matches `pattern`: `*` matches any run of characters, `?` any one character.
 pub fn matches(pattern: &str, name: &str) -> bool {
+    if pattern.is_ascii() && name.is_ascii() {
+        return glob(pattern.as_bytes(), name.as_bytes(), b'*', b'?');
+    }
     let p: Vec<char> = pattern.chars().collect();
     let n: Vec<char> = name.chars().collect();
+    glob(&p, &n, '*', '?')
+}
+
+/// [`matches`] on symbols: `star` matches any run, `one` any one symbol (backtracking to the last star).
+fn glob<T: Copy + PartialEq>(p: &[T], n: &[T], star: T, one: T) -> bool {
     let (mut pi, mut ni) = (0, 0);
-    let mut star: Option<(usize, usize)> = None;
+    let mut last_star: Option<(usize, usize)> = None;
     while ni < n.len() {
-        if pi < p.len() && (p[pi] == '?' || p[pi] == n[ni]) {
+        if pi < p.len() && (p[pi] == one || p[pi] == n[ni]) {
             pi += 1;
             ni += 1;
-        } else if pi < p.len() && p[pi] == '*' {
-            star = Some((pi, ni));
+        } else if pi < p.len() && p[pi] == star {
+            last_star = Some((pi, ni));
             pi += 1;
-        } else if let Some((sp, sn)) = star {
+        } else if let Some((sp, sn)) = last_star {
             pi = sp + 1;
             ni = sn + 1;
-            star = Some((sp, sn + 1));
+            last_star = Some((sp, sn + 1));
         } else {
             return false;
         }
     }
-    p[pi..].iter().all(|&c| c == '*')
+    p[pi..].iter().all(|&c| c == star)
 }
 
 /// One recorded column.
@@ -132,7 +140,7 @@ impl<W: Write> Recorder<W> {
 
 impl<W: Write> Observer for Recorder<W> {
     fn attach(&mut self, resolved: &Resolved, coupled: &mut Coupled) -> Result<(), RunError> {
-        let mut unmatched: Vec<&String> = self.patterns.iter().collect();
+        let mut matched = vec![false; self.patterns.len()];
         for (u, c) in resolved.components.iter().enumerate() {
             let md = c.fmu.description();
             for v in &md.model_variables {
@@ -143,12 +151,11 @@ impl<W: Write> Observer for Recorder<W> {
                 let selected = if self.patterns.is_empty() {
                     v.causality == Causality::Output
                 } else {
-                    let hit: Vec<usize> = (0..unmatched.len())
-                        .filter(|&i| matches(unmatched[i], &name))
-                        .collect();
-                    let any = self.patterns.iter().any(|p| matches(p, &name));
-                    for i in hit.into_iter().rev() {
-                        unmatched.remove(i);
+                    let mut any = false;
+                    for (p, m) in self.patterns.iter().zip(&mut matched) {
+                        if matches(p, &name) {
+                            (any, *m) = (true, true);
+                        }
                     }
                     any
                 };
@@ -168,7 +175,7 @@ impl<W: Write> Observer for Recorder<W> {
                 self.header.push(header);
             }
         }
-        if let Some(p) = unmatched.first() {
+        if let Some((p, _)) = self.patterns.iter().zip(&matched).find(|(_, &m)| !m) {
             return Err(RunError::Settings(format!(
                 "--record '{p}' matches no variable (names are component.variable)"
             )));
@@ -333,5 +340,17 @@ mod tests {
         assert!(matches("ws?.mp[*].w", "ws1.mp[3].w"));
         assert!(!matches("ws?.mp[*].w", "ws1.mp[3].v"));
         assert!(matches("*", "anything"));
+        assert!(!matches("a?", "a"));
+        assert!(matches("*b*b", "abab"));
+        assert!(!matches("*b*b", "abba_"));
+    }
+
+    /// Names beyond ASCII match symbol by symbol, as ASCII ones do.
+    #[test]
+    fn glob_patterns_beyond_ascii() {
+        assert!(matches("μ?.*", "μ1.Fy"));
+        assert!(matches("*.σ", "bridge.σ"));
+        assert!(!matches("?.σ", "ab.σ"));
+        assert!(!matches("σ*", "μσ"));
     }
 }

@@ -190,6 +190,28 @@ fn run_records_selected_variables_every_nth_step_with_iterations() {
     assert_eq!(times, ["0", "0.03", "0.06", "0.09", "0.1"]);
 }
 
+/// A `--record` pattern that matches no variable is refused by name, also after one that matches.
+#[test]
+fn a_record_pattern_matching_nothing_is_refused_by_name() {
+    let dir = common::scratch("cli-record-none");
+    let ssd = oscillator_pair(&dir);
+    let csv = dir.join("pair.csv");
+    let out = railcosim(&[
+        "run",
+        ssd.to_str().unwrap(),
+        "--record",
+        "left.x*",
+        "--record",
+        "*.F_ou?x",
+        "-o",
+        csv.to_str().unwrap(),
+    ]);
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("'*.F_ou?x' matches no variable"), "{err}");
+    assert!(!err.contains("'left.x*'"), "{err}");
+}
+
 /// `--predictor` and `--quasi-newton` reach the iteration: a linear first guess and IQN-ILS updates
 /// change the iterates (each step still converges to the tolerance), and an unknown predictor is
 /// refused with the choices.
