@@ -15,7 +15,7 @@ use model::{Inputs, Model, Outputs, Parameters};
 use variables::{vr, MAX_LOADS, MAX_SPANS};
 
 /// The unit: parameters, inputs, outputs and (after initialisation) the model.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Bridge {
     /// Parameters as set.
     pub params: Parameters,
@@ -29,6 +29,14 @@ pub struct Bridge {
     #[serde(default)]
     moved: u64,
 }
+
+fmi2_export::clone_by_fields!(Bridge {
+    params,
+    inputs,
+    outputs,
+    model,
+    moved
+});
 
 impl Bridge {
     /// A unit with the given parameters and default inputs (plain-Rust use).

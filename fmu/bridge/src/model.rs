@@ -59,7 +59,7 @@ struct Core {
 }
 
 /// The integrated state: full (u, v, a over all DOFs) or modal (q, q̇, q̈).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, PartialEq, Serialize, Deserialize)]
 struct State {
     u: Vec<f64>,
     v: Vec<f64>,
@@ -67,7 +67,7 @@ struct State {
 }
 
 /// The initialised model.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, PartialEq, Serialize, Deserialize)]
 pub struct Model {
     core: Arc<Core>,
     state: State,
@@ -82,6 +82,17 @@ pub struct Model {
     #[serde(skip)]
     tag: StateTag,
 }
+
+fmi2_export::clone_by_fields!(State { u, v, a });
+fmi2_export::clone_by_fields!(Model {
+    core,
+    state,
+    time,
+    cache,
+    track,
+    steps,
+    tag
+});
 
 fn err(m: impl Into<String>) -> UnitError {
     UnitError::new(m)

@@ -6,6 +6,7 @@
 pub mod conformance;
 pub mod description;
 pub mod glue;
+pub mod state_clone;
 pub mod types;
 pub mod unit;
 pub mod uri;

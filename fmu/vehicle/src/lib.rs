@@ -18,7 +18,7 @@ use model::{Inputs, Model, Outputs, Parameters};
 use variables::{real_slot, vr, RealSlot};
 
 /// The unit: parameters, inputs and (after initialisation) the model.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Vehicle {
     /// Parameters as set.
     pub params: Parameters,
@@ -26,6 +26,12 @@ pub struct Vehicle {
     pub inputs: Inputs,
     model: Option<Box<Model>>,
 }
+
+fmi2_export::clone_by_fields!(Vehicle {
+    params,
+    inputs,
+    model
+});
 
 impl Vehicle {
     /// A unit with the given parameters and default inputs (plain-Rust use).

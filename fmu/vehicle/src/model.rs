@@ -91,7 +91,7 @@ struct CarState {
 }
 
 /// The initialised model.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, PartialEq, Serialize, Deserialize)]
 pub struct Model {
     core: Arc<Core>,
     state: Vec<CarState>,
@@ -114,6 +114,21 @@ pub struct Model {
     /// Inverse effective 27 × 27 matrices per step length and car type (hertz).
     hcache: Vec<(u64, Arc<Vec<M27>>)>,
 }
+
+fmi2_export::clone_by_fields!(Model {
+    core,
+    state,
+    time,
+    cache,
+    prev_track_v,
+    prev_h,
+    unloaded,
+    steps,
+    events,
+    outputs,
+    full,
+    hcache
+});
 
 fn fail(message: String) -> UnitError {
     UnitError::new(message)

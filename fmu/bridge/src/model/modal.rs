@@ -38,12 +38,14 @@ pub(super) struct Modal {
 /// Physical displacement and velocity at the track nodes' DOFs (v, w, θx, θy, θz; 0 where fixed),
 /// nodes flattened span by span, for the current modal coordinates: computed for the nodes the
 /// loads sat on at the last step (`known`); the others are evaluated when asked.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Default, PartialEq, Serialize, Deserialize)]
 pub(super) struct TrackValues {
     u: Vec<[f64; 5]>,
     v: Vec<[f64; 5]>,
     known: Vec<bool>,
 }
+
+fmi2_export::clone_by_fields!(TrackValues { u, v, known });
 
 /// Σ p_i·q_i in index order.
 #[inline]

@@ -15,7 +15,7 @@ use crate::structure::{Location, TrackLine};
 use crate::variables::{MAX_LOADS, MAX_SPANS};
 
 /// Inputs held over a communication step: per load x, Fy, Fz, Mx.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, PartialEq, Serialize, Deserialize)]
 pub struct Inputs {
     /// Position along the track, m.
     pub x: Vec<f64>,
@@ -39,7 +39,7 @@ impl Default for Inputs {
 }
 
 /// Track motion at one load and deck motion at one midspan.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Outputs {
     /// Track displacement dy, dz, rx per load.
     pub d: Vec<[f64; 3]>,
@@ -52,6 +52,9 @@ pub struct Outputs {
     /// Midspan dy, dz, ay, az per span (deck centroid).
     pub mid: Vec<[f64; 4]>,
 }
+
+fmi2_export::clone_by_fields!(Inputs { x, fy, fz, mx });
+fmi2_export::clone_by_fields!(Outputs { d, v, slope, a, mid });
 
 /// Σ_j c_j·x_j with weights from [`free_weights`] (fixed DOFs contribute nothing).
 #[inline]

@@ -33,8 +33,6 @@ pub unsafe fn fmi2_get_fmu_state<U: Unit>(c: fmi2Component, state: *mut fmi2FMUs
         if state.is_null() {
             return Err("the FMUstate pointer is NULL".to_string());
         }
-        let glue = inst.glue.clone();
-        let unit = inst.unit.clone();
         if (*state).is_null() {
             let snap = Box::new(Snapshot {
                 header: SnapshotHeader {
@@ -42,14 +40,15 @@ pub unsafe fn fmi2_get_fmu_state<U: Unit>(c: fmi2Component, state: *mut fmi2FMUs
                     type_id: TypeId::of::<U>(),
                     guid: inst.model.guid.clone(),
                 },
-                glue,
-                unit,
+                glue: inst.glue.clone(),
+                unit: inst.unit.clone(),
             });
             *state = Box::into_raw(snap).cast();
         } else {
+            // Overwritten in place: a unit's `clone_from` may reuse the snapshot's buffers.
             let snap = snapshot_ref::<U>(&inst.model, *state)?;
-            snap.glue = glue;
-            snap.unit = unit;
+            snap.glue.clone_from(&inst.glue);
+            snap.unit.clone_from(&inst.unit);
         }
         Ok(fmi2OK)
     })
@@ -60,8 +59,8 @@ pub unsafe fn fmi2_set_fmu_state<U: Unit>(c: fmi2Component, state: fmi2FMUstate)
     guarded::<U>(c, "fmi2SetFMUstate", |inst| {
         inst.require(ANY_PHASE)?;
         let snap = snapshot_ref::<U>(&inst.model, state)?;
-        inst.unit = snap.unit.clone();
-        inst.glue = snap.glue.clone();
+        inst.unit.clone_from(&snap.unit);
+        inst.glue.clone_from(&snap.glue);
         Ok(fmi2OK)
     })
 }

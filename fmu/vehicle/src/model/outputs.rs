@@ -29,7 +29,7 @@ pub struct Safety {
 }
 
 /// Outputs at the current time.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Outputs {
     /// Per wheelset (64).
     pub wheel: Vec<WheelForces>,
@@ -40,6 +40,13 @@ pub struct Outputs {
     /// Per car: safety maxima.
     pub safety: Vec<Safety>,
 }
+
+fmi2_export::clone_by_fields!(Outputs {
+    wheel,
+    gangway,
+    accel,
+    safety
+});
 
 impl Model {
     /// Wheel forces, safety maxima and (if `publish`) all outputs at time self.time + tau.

@@ -84,13 +84,15 @@ impl Default for Parameters {
 }
 
 /// Inputs held over a communication step.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, PartialEq, Serialize, Deserialize)]
 pub struct Inputs {
     /// Per wheelset: track dy, dz, rx, vy, vz, wx, sy, sz, ay, az, ax.
     pub track: Vec<[f64; TRACK_INPUTS]>,
     /// Per gangway: Fy, Fz on car j+1's front end, N.
     pub gangway: Vec<[f64; 2]>,
 }
+
+fmi2_export::clone_by_fields!(Inputs { track, gangway });
 
 impl Default for Inputs {
     fn default() -> Self {
