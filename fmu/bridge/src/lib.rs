@@ -140,6 +140,17 @@ impl Bridge {
     }
 }
 
+/// (field in variables.rs numbering, load index) of a load output's value reference.
+#[inline]
+fn load_output_field(vr: ValueReference) -> Option<(usize, usize)> {
+    const DY: usize = (vr::LOAD_DY / 100) as usize;
+    const AY: usize = (vr::LOAD_AY / 100) as usize;
+    let field = (vr / 100) as usize;
+    let i = ((vr % 100) as usize).wrapping_sub(1);
+    let known = (DY..DY + 8).contains(&field) || (AY..AY + 3).contains(&field);
+    (known && i < MAX_LOADS).then_some((field, i))
+}
+
 /// Output `field` (variables.rs numbering) of load i in `o` (0 for a load without outputs).
 #[inline]
 fn load_field(o: &Outputs, i: usize, field: usize) -> f64 {
@@ -227,6 +238,17 @@ impl Unit for Bridge {
                 Some(_) if self.outputs.d.len() == MAX_LOADS => self.moved |= 1 << k,
                 _ => self.refresh_outputs(),
             }
+        }
+        Ok(())
+    }
+
+    /// The track outputs of unmoved loads directly, the rest by [`Bridge::get_real`].
+    fn get_reals(&self, vrs: &[ValueReference], out: &mut [f64]) -> UnitResult<()> {
+        for (&vr, slot) in vrs.iter().zip(out) {
+            *slot = match load_output_field(vr) {
+                Some((field, i)) if self.moved == 0 => load_field(&self.outputs, i, field),
+                _ => self.get_real(vr)?,
+            };
         }
         Ok(())
     }
@@ -356,6 +378,62 @@ mod tests {
                 b.advance(t).unwrap();
             }
             assert!(b.outputs.d.iter().any(|d| d[1] != 0.0));
+        }
+    }
+
+    /// A 3-span bridge under 64 loads, stepped to 5 ms, with `load[4]` and `load[41]` moved since.
+    fn stepped_bridge() -> Bridge {
+        let mut b = Bridge::with_params(Parameters {
+            n_spans: 3,
+            ..Parameters::default()
+        });
+        for k in 0..MAX_LOADS {
+            b.inputs.x[k] = 30.0 - 1.5 * k as f64;
+            b.inputs.fz[k] = -120e3 - 1e3 * k as f64;
+            b.inputs.fy[k] = 5e3;
+        }
+        b.init(&Environment::default()).unwrap();
+        b.advance(5e-3).unwrap();
+        b.set_real(vr::LOAD_X + 4, 31.0).unwrap();
+        b.set_real(vr::LOAD_X + 41, -7.0).unwrap();
+        b
+    }
+
+    fn real_vrs() -> Vec<ValueReference> {
+        let info = variables::model_info();
+        info.variables
+            .iter()
+            .filter(|v| v.var_type == fmi2_export::VarType::Real)
+            .map(|v| v.vr)
+            .collect()
+    }
+
+    /// `get_reals` answers every Real variable as `get_real` does, for moved and unmoved loads, and
+    /// refuses a value reference that is no variable (also one inside the load fields' range).
+    #[test]
+    fn all_reals_in_one_call_equal_the_single_calls() {
+        let moved = stepped_bridge();
+        let mut unmoved = stepped_bridge();
+        unmoved.refresh_outputs();
+        for b in [&moved, &unmoved] {
+            let vrs = real_vrs();
+            let mut out = vec![f64::NAN; vrs.len()];
+            b.get_reals(&vrs, &mut out).unwrap();
+            for (&r, &x) in vrs.iter().zip(&out) {
+                assert_eq!(x.to_bits(), b.get_real(r).unwrap().to_bits(), "vr {r}");
+            }
+        }
+        for bad in [
+            vr::LOAD_DY + 65,
+            vr::LOAD_DY + 800 + 1,
+            vr::LOAD_AY + 300 + 1,
+            vr::LOAD_DY,
+        ] {
+            let mut out = [0.0; 2];
+            assert!(
+                unmoved.get_reals(&[vr::LOAD_DY + 1, bad], &mut out).is_err(),
+                "vr {bad}"
+            );
         }
     }
 }
