@@ -60,8 +60,45 @@ pub struct Recorder<W: Write> {
     line: String,
     rows: u64,
     iterations: bool,
-    /// The rows written, column by column (time first), when kept for a report.
-    kept: Option<Vec<Vec<f64>>>,
+    /// The rows written (time first), when kept for a report.
+    kept: Option<Kept>,
+}
+
+/// Rows kept one column per series, appended a block of rows at a time: a row goes to one
+/// contiguous buffer first (a value pushed to each of ~180 columns per row stalled on the stores).
+#[derive(Debug, Default)]
+struct Kept {
+    columns: Vec<Vec<f64>>,
+    block: Vec<f64>,
+}
+
+/// Rows gathered before they are appended to the columns.
+const KEPT_BLOCK_ROWS: usize = 256;
+
+impl Kept {
+    /// One row's values in column order (as many as columns).
+    fn push_row(&mut self, row: impl IntoIterator<Item = f64>) {
+        let width = self.columns.len();
+        self.block.extend(row.into_iter().take(width));
+        if self.block.len() >= width * KEPT_BLOCK_ROWS {
+            self.flush();
+        }
+    }
+
+    /// Appends the gathered rows to the columns.
+    fn flush(&mut self) {
+        let width = self.columns.len();
+        for (j, column) in self.columns.iter_mut().enumerate() {
+            column.extend(self.block.iter().skip(j).step_by(width));
+        }
+        self.block.clear();
+    }
+
+    /// The columns, every row pushed included.
+    fn into_columns(mut self) -> Vec<Vec<f64>> {
+        self.flush();
+        self.columns
+    }
 }
 
 impl<W: Write> Recorder<W> {
@@ -85,14 +122,14 @@ impl<W: Write> Recorder<W> {
     /// Also keep every written row in memory, for [`Recorder::take_table`] (the report then need not
     /// parse the file back: the CSV's shortest round-trip numbers read back to the same values).
     pub fn keep_table(mut self, on: bool) -> Recorder<W> {
-        self.kept = on.then(Vec::new);
+        self.kept = on.then(Kept::default);
         self
     }
 
     /// The rows written so far as the table [`ResultTable::read`] would give for the file (None
     /// unless kept with [`Recorder::keep_table`]); the kept rows are handed over.
     pub fn take_table(&mut self) -> Option<ResultTable> {
-        let mut columns = self.kept.take()?.into_iter();
+        let mut columns = self.kept.take()?.into_columns().into_iter();
         let time = columns.next().unwrap_or_default();
         let mut names: Vec<&str> = Vec::new();
         if self.iterations {
@@ -193,7 +230,8 @@ impl<W: Write> Observer for Recorder<W> {
         self.out.flush()?;
         if let Some(kept) = &mut self.kept {
             // time, iterations (if recorded), then one per column.
-            kept.resize_with(1 + usize::from(self.iterations) + self.columns.len(), Vec::new);
+            kept.columns
+                .resize_with(1 + usize::from(self.iterations) + self.columns.len(), Vec::new);
         }
         Ok(())
     }
@@ -214,22 +252,16 @@ impl<W: Write> Observer for Recorder<W> {
         if self.iterations {
             self.line.push_str(&format!(",{}", stats.iterations));
         }
-        // The kept columns in the same order: time, iterations, the values.
-        let mut kept = self.kept.as_mut().map(|k| k.iter_mut());
-        let mut keep = |x: f64| {
-            if let Some(column) = kept.as_mut().and_then(Iterator::next) {
-                column.push(x);
-            }
-        };
-        keep(t);
-        if self.iterations {
-            keep(f64::from(stats.iterations));
-        }
         for c in &self.columns {
             let x = coupled.value(c.unit, c.base, c.slot);
             self.line.push(',');
             push_shortest(&mut self.line, x);
-            keep(x);
+        }
+        if let Some(kept) = &mut self.kept {
+            // The kept columns in the same order: time, iterations, the values.
+            let iterations = self.iterations.then_some(f64::from(stats.iterations));
+            let values = self.columns.iter().map(|c| coupled.value(c.unit, c.base, c.slot));
+            kept.push_row(std::iter::once(t).chain(iterations).chain(values));
         }
         self.line.push('\n');
         // One write per row: a buffered writer never splits a row across an interruption point that
@@ -343,6 +375,24 @@ mod tests {
         assert!(!matches("a?", "a"));
         assert!(matches("*b*b", "abab"));
         assert!(!matches("*b*b", "abba_"));
+    }
+
+    /// Kept rows come back column by column in row order, across full blocks and a partial one.
+    #[test]
+    fn kept_rows_come_back_as_columns() {
+        let rows = 2 * super::KEPT_BLOCK_ROWS + 37;
+        let mut kept = super::Kept::default();
+        kept.columns.resize_with(3, Vec::new);
+        for i in 0..rows {
+            let i = i as f64;
+            kept.push_row([i, -i, 0.5 * i, 99.0]);
+        }
+        let columns = kept.into_columns();
+        assert_eq!(columns.len(), 3);
+        for (j, scale) in [1.0, -1.0, 0.5].into_iter().enumerate() {
+            let expected: Vec<f64> = (0..rows).map(|i| scale * i as f64).collect();
+            assert_eq!(columns[j], expected, "column {j}");
+        }
     }
 
     /// Names beyond ASCII match symbol by symbol, as ASCII ones do.
