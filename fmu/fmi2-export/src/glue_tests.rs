@@ -1511,3 +1511,49 @@ fn invalid_model_is_refused_at_instantiation() {
     );
     assert!(logged[0].message.contains("used twice"), "{logged:?}");
 }
+
+/// Instances made with one shared model table share it and nothing else: each keeps its own
+/// values and steps, a wrong GUID is still refused, and a table's first build is the only one.
+#[test]
+fn instances_share_the_model_table_and_keep_their_own_state() {
+    let table = ModelTable::new();
+    let sink = Box::new(Sink::default());
+    let cb = callbacks(&sink);
+    let make = |name: &str, guid: &str| {
+        let (name, guid) = (cs(name), cs(guid));
+        unsafe {
+            fmi2_instantiate_shared::<Toy>(
+                &table,
+                name.as_ptr(),
+                fmi2CoSimulation,
+                guid.as_ptr(),
+                null(),
+                &cb,
+                fmi2False,
+                fmi2False,
+            )
+        }
+    };
+    let (a, b) = (make("a", &toy_guid()), make("b", &toy_guid()));
+    assert!(!a.is_null() && !b.is_null());
+    assert!(make("c", "{not-the-guid}").is_null());
+    let model = |c: fmi2Component| unsafe { Arc::clone(&(*c.cast::<Instance<Toy>>()).model) };
+    assert!(Arc::ptr_eq(&model(a), &model(b)));
+    let (a, b) = (
+        Fmu {
+            c: a,
+            sink: Box::new(Sink::default()),
+        },
+        Fmu {
+            c: b,
+            sink: Box::new(Sink::default()),
+        },
+    );
+    assert_eq!(a.set_real(vr::X0, 0.25), fmi2OK);
+    assert_eq!(b.set_real(vr::X0, -2.0), fmi2OK);
+    a.init(0.0, None);
+    b.init(0.0, None);
+    assert_eq!(a.step(0.0, 0.1), fmi2OK);
+    assert_eq!(b.get_real(vr::X), -2.0);
+    assert_ne!(a.get_real(vr::X), 0.25);
+}

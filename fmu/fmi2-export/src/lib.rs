@@ -57,7 +57,9 @@ macro_rules! export_fmu {
                 visible: fmi2Boolean,
                 logging_on: fmi2Boolean,
             ) -> fmi2Component {
-                fmi2_instantiate::<$unit>(
+                static MODEL_TABLE: ModelTable = ModelTable::new();
+                fmi2_instantiate_shared::<$unit>(
+                    &MODEL_TABLE,
                     instance_name,
                     fmu_type,
                     fmu_guid,
