@@ -241,57 +241,75 @@ impl SyntheticLoad {
     /// each row by [`SyntheticLoad::mix`] at the narrowest width holding a side's channels.
     #[inline(always)]
     fn rows(&mut self, start: usize) {
-        let nc = self.channels;
+        let nc = self.channels.max(1);
+        let Self {
+            noise,
+            mean,
+            coef,
+            buffer,
+            ..
+        } = self;
+        let rest = &mut buffer[start..];
         // Small blocks: zeroing the block costs more than the calls it saves beyond 8 rows.
         let mut block = [[0.0; LANES]; 8];
-        for rows in self.buffer[start..].chunks_mut(block.len() * nc) {
-            let etas = &mut block[..rows.len() / nc];
-            self.noise.fill(etas);
+        let mut at = 0;
+        while at + nc <= rest.len() {
+            let etas = &mut block[..((rest.len() - at) / nc).min(8)];
+            noise.fill(etas);
+            let out = &mut rest[at..];
             match nc / 2 {
-                0..=4 => Self::mix_rows::<4>(&self.mean, &self.coef, etas, rows),
-                5..=8 => Self::mix_rows::<8>(&self.mean, &self.coef, etas, rows),
-                _ => Self::mix_rows::<MIX_WIDTH>(&self.mean, &self.coef, etas, rows),
+                0..=4 => Self::mix_rows::<4>(mean, coef, etas, nc, out),
+                5..=8 => Self::mix_rows::<8>(mean, coef, etas, nc, out),
+                _ => Self::mix_rows::<MIX_WIDTH>(mean, coef, etas, nc, out),
             }
+            at += etas.len() * nc;
         }
     }
 
-    /// [`SyntheticLoad::mix`] for every row of `rows` with its sample of the processes.
+    /// [`SyntheticLoad::mix`] for the rows of `nc` channels at the start of `out`, one per sample
+    /// of the processes; `out` runs on to the buffer's end.
     #[inline(always)]
     fn mix_rows<const W: usize>(
         mean: &[[f64; MIX_WIDTH]; 2],
         coef: &[[[f64; MIX_WIDTH]; PROCESSES]; 2],
         etas: &[[f64; LANES]],
-        rows: &mut [f64],
+        nc: usize,
+        out: &mut [f64],
     ) {
-        let nc = rows.len() / etas.len().max(1);
-        for (row, eta) in rows.chunks_exact_mut(nc.max(1)).zip(etas) {
-            Self::mix::<W>(mean, coef, eta, row);
+        for (r, eta) in etas.iter().enumerate() {
+            Self::mix::<W>(mean, coef, eta, nc, &mut out[r * nc..]);
         }
     }
 
-    /// One row from one sample of the processes: per channel v = mean + c_0·η_0 + c_1·η_1 + … in
-    /// that order (each side's channels with that side's processes), W channels of a side at once.
+    /// One row of `nc` channels at the start of `out` from one sample of the processes: per
+    /// channel v = mean + c_0·η_0 + c_1·η_1 + … in that order (each side's channels with that
+    /// side's processes), W channels of a side at once. A side is stored as all W lanes where the
+    /// buffer has room (the lanes past the side's channels land on values written after it, so
+    /// a fixed-size store replaces a call to memcpy); the buffer's last side as its channels.
     #[inline(always)]
     fn mix<const W: usize>(
         mean: &[[f64; MIX_WIDTH]; 2],
         coef: &[[[f64; MIX_WIDTH]; PROCESSES]; 2],
         eta: &[f64; LANES],
-        row: &mut [f64],
+        nc: usize,
+        out: &mut [f64],
     ) {
-        let per_side = (row.len() / 2).min(W);
-        for (side, (out, x)) in row
-            .chunks_exact_mut(per_side.max(1))
-            .zip(eta.chunks_exact(PROCESSES))
-            .enumerate()
-        {
+        let per_side = (nc / 2).min(W);
+        for (side, x) in eta.chunks_exact(PROCESSES).enumerate() {
             let mut v: [f64; W] = std::array::from_fn(|c| mean[side][c]);
             for (c, &x) in coef[side].iter().zip(x) {
                 for j in 0..W {
                     v[j] += c[j] * x;
                 }
             }
-            for (o, v) in out.iter_mut().zip(v) {
-                *o = v;
+            let o = side * per_side;
+            match out.get_mut(o..o + W).and_then(|d| <&mut [f64; W]>::try_from(d).ok()) {
+                Some(lanes) => *lanes = v,
+                None => {
+                    for (o, v) in out[o..o + per_side].iter_mut().zip(v) {
+                        *o = v;
+                    }
+                }
             }
         }
     }
@@ -446,6 +464,8 @@ mod tests {
                     }
                 }
             }
+            // Grown in two parts (the first part's last row ends the buffer then): the same rows.
+            s.ensure(0.037);
             s.ensure(0.1);
             let mut x = [0.0; LANES];
             for j in 0..s.samples() as usize {
