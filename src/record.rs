@@ -76,11 +76,16 @@ struct Kept {
 const KEPT_BLOCK_ROWS: usize = 256;
 
 impl Kept {
-    /// One row's values in column order (as many as columns).
-    fn push_row(&mut self, row: impl IntoIterator<Item = f64>) {
-        let width = self.columns.len();
-        self.block.extend(row.into_iter().take(width));
-        if self.block.len() >= width * KEPT_BLOCK_ROWS {
+    /// The next value of the row being gathered, in column order (nothing without columns).
+    fn push(&mut self, x: f64) {
+        if !self.columns.is_empty() {
+            self.block.push(x);
+        }
+    }
+
+    /// Ends the row of the values pushed since the last one (as many as columns).
+    fn end_row(&mut self) {
+        if self.block.len() >= self.columns.len() * KEPT_BLOCK_ROWS {
             self.flush();
         }
     }
@@ -88,6 +93,9 @@ impl Kept {
     /// Appends the gathered rows to the columns.
     fn flush(&mut self) {
         let width = self.columns.len();
+        if width == 0 {
+            return;
+        }
         for (j, column) in self.columns.iter_mut().enumerate() {
             column.extend(self.block.iter().skip(j).step_by(width));
         }
@@ -252,16 +260,24 @@ impl<W: Write> Observer for Recorder<W> {
         if self.iterations {
             self.line.push_str(&format!(",{}", stats.iterations));
         }
+        // The kept columns in the same order: time, iterations, the values.
+        let mut kept = self.kept.as_mut();
+        if let Some(k) = kept.as_deref_mut() {
+            k.push(t);
+            if self.iterations {
+                k.push(f64::from(stats.iterations));
+            }
+        }
         for c in &self.columns {
             let x = coupled.value(c.unit, c.base, c.slot);
             self.line.push(',');
             push_shortest(&mut self.line, x);
+            if let Some(k) = kept.as_deref_mut() {
+                k.push(x);
+            }
         }
-        if let Some(kept) = &mut self.kept {
-            // The kept columns in the same order: time, iterations, the values.
-            let iterations = self.iterations.then_some(f64::from(stats.iterations));
-            let values = self.columns.iter().map(|c| coupled.value(c.unit, c.base, c.slot));
-            kept.push_row(std::iter::once(t).chain(iterations).chain(values));
+        if let Some(k) = kept {
+            k.end_row();
         }
         self.line.push('\n');
         // One write per row: a buffered writer never splits a row across an interruption point that
@@ -385,7 +401,10 @@ mod tests {
         kept.columns.resize_with(3, Vec::new);
         for i in 0..rows {
             let i = i as f64;
-            kept.push_row([i, -i, 0.5 * i, 99.0]);
+            for x in [i, -i, 0.5 * i] {
+                kept.push(x);
+            }
+            kept.end_row();
         }
         let columns = kept.into_columns();
         assert_eq!(columns.len(), 3);
@@ -393,6 +412,10 @@ mod tests {
             let expected: Vec<f64> = (0..rows).map(|i| scale * i as f64).collect();
             assert_eq!(columns[j], expected, "column {j}");
         }
+        let mut none = super::Kept::default();
+        none.push(1.0);
+        none.end_row();
+        assert!(none.into_columns().is_empty());
     }
 
     /// Names beyond ASCII match symbol by symbol, as ASCII ones do.

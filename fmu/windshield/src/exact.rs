@@ -73,7 +73,7 @@ impl ExactLanes {
 
 /// The cached coefficients for step h (first within 1e-9 relative), else new ones (at most 8 kept,
 /// the oldest dropped first).
-#[inline]
+#[inline(always)]
 fn lanes_for<'a>(cache: &'a mut Vec<ExactLanes>, osc: &[Oscillator], h: f64) -> &'a ExactLanes {
     let idx = match cache.iter().position(|b| (b.h - h).abs() <= 1e-9 * h) {
         Some(i) => i,
