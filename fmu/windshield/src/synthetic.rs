@@ -303,7 +303,10 @@ impl SyntheticLoad {
                 }
             }
             let o = side * per_side;
-            match out.get_mut(o..o + W).and_then(|d| <&mut [f64; W]>::try_from(d).ok()) {
+            match out
+                .get_mut(o..o + W)
+                .and_then(|d| <&mut [f64; W]>::try_from(d).ok())
+            {
                 Some(lanes) => *lanes = v,
                 None => {
                     for (o, v) in out[o..o + per_side].iter_mut().zip(v) {
