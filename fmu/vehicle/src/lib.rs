@@ -15,7 +15,7 @@ use fmi2_export::{Environment, Log, ModelInfo, Unit, UnitError, UnitResult, Valu
 use serde::{Deserialize, Serialize};
 
 use model::{Inputs, Model, Outputs, Parameters};
-use variables::{real_slot, vr, RealSlot};
+use variables::{real_slot, vr, RealSlot, MAX_WHEELSETS};
 
 /// The unit: parameters, inputs and (after initialisation) the model.
 #[derive(Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -123,6 +123,14 @@ impl Vehicle {
     }
 }
 
+/// (wheelset k, component c) of a track input `wheelset[k+1].track.<c>` with c < 8 (dy … sz).
+#[inline]
+fn track_input(vr: ValueReference) -> Option<(usize, usize)> {
+    let j = vr.wrapping_sub(vr::TRACK + 1);
+    let (c, k) = ((j / 100) as usize, (j % 100) as usize);
+    (c < 8 && k < MAX_WHEELSETS).then_some((k, c))
+}
+
 /// Most internal steps one communication step may take.
 const MAX_INTERNAL_STEPS: f64 = 1e6;
 
@@ -191,6 +199,21 @@ impl Unit for Vehicle {
             }
             None => Err(not_settable(vr)),
         }
+    }
+
+    /// The track inputs dy … sz directly (the bulk of a coupling's values), the rest by
+    /// [`Vehicle::set_real`].
+    fn set_reals(&mut self, vrs: &[ValueReference], values: &[f64]) -> UnitResult<()> {
+        for (&vr, &value) in vrs.iter().zip(values) {
+            let slot = track_input(vr)
+                .filter(|_| value.is_finite())
+                .and_then(|(k, c)| self.inputs.track.get_mut(k).map(|t| &mut t[c]));
+            match slot {
+                Some(x) => *x = value,
+                None => self.set_real(vr, value)?,
+            }
+        }
+        Ok(())
     }
 
     fn get_integer(&self, vr: ValueReference) -> UnitResult<i32> {
@@ -273,3 +296,52 @@ impl Unit for Vehicle {
 }
 
 fmi2_export::export_fmu!(Vehicle);
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+    use super::*;
+
+    /// Every track input, the gangway forces, the speed and a parameter, with distinct values.
+    fn settable() -> (Vec<ValueReference>, Vec<f64>) {
+        let mut vrs = vec![20, vr::GANGWAY_F + 1, vr::GANGWAY_F + 3, vr::GANGWAY_F + 100 + 15];
+        for c in 0..variables::TRACK_INPUTS {
+            for k in [1, 2, 40, 64] {
+                vrs.push(vr::track(c) + k);
+            }
+        }
+        let values = (0..vrs.len()).map(|i| 0.5 + i as f64).collect();
+        (vrs, values)
+    }
+
+    /// `set_reals` leaves the unit as `set_real` value by value does, and stops at the first
+    /// refused value (not finite, or no settable variable) with the ones before it set.
+    #[test]
+    fn reals_set_in_one_call_equal_the_single_calls() {
+        let (vrs, values) = settable();
+        let (mut one_call, mut single) = (Vehicle::default(), Vehicle::default());
+        one_call.set_reals(&vrs, &values).unwrap();
+        for (&r, &x) in vrs.iter().zip(&values) {
+            single.set_real(r, x).unwrap();
+        }
+        assert_eq!(one_call, single);
+        assert_eq!(one_call.inputs.track[63][7], single.inputs.track[63][7]);
+        assert_ne!(
+            one_call.inputs.track[63][7],
+            Vehicle::default().inputs.track[63][7]
+        );
+        let bad = [
+            (vr::track(2) + 5, f64::NAN),
+            (vr::track(2) + 65, 1.0),
+            (vr::track(7) + 65, 1.0),
+            (vr::WHEEL + 1, 1.0),
+        ];
+        for (r, value) in bad {
+            let mut v = Vehicle::default();
+            let result = v.set_reals(&[vr::track(0) + 1, r, vr::track(0) + 2], &[9.0, value, 8.0]);
+            assert!(result.is_err(), "vr {r}");
+            assert_eq!(v.inputs.track[0][0], 9.0);
+            assert_eq!(v.inputs.track[1][0], Vehicle::default().inputs.track[1][0]);
+        }
+    }
+}
