@@ -8,6 +8,8 @@ pub(super) struct Logger {
     pub(super) name: CString,
     pub(super) categories: Vec<(String, CString)>,
     pub(super) enabled: Vec<bool>,
+    /// Where `logCalls` is among the categories (asked at every call, by [`Logger::trace`]).
+    calls: Option<usize>,
 }
 
 // SAFETY: the callbacks and the environment pointer belong to the importer, which by FMI rules
@@ -26,11 +28,13 @@ impl Logger {
             .map(|c| (c.clone(), CString::new(c.as_str()).unwrap_or_default()))
             .collect();
         let enabled = vec![on; categories.len()];
+        let calls = categories.iter().position(|(n, _)| n == CATEGORY_CALLS);
         Self {
             callbacks,
             name,
             categories,
             enabled,
+            calls,
         }
     }
 
@@ -84,9 +88,7 @@ impl Logger {
 
     /// A trace of an FMI call in `logCalls` (built only when that category is on).
     pub(super) fn trace(&self, message: impl FnOnce() -> String) {
-        let on = self
-            .position(CATEGORY_CALLS)
-            .and_then(|i| self.enabled.get(i).copied());
+        let on = self.calls.and_then(|i| self.enabled.get(i).copied());
         if on == Some(true) {
             self.emit(fmi2OK, CATEGORY_CALLS, &message(), false);
         }
