@@ -21,7 +21,6 @@
 use std::any::{Any, TypeId};
 use std::ffi::{c_char, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
-use std::sync::{Arc, OnceLock};
 
 use serde::{Deserialize, Serialize};
 
@@ -60,35 +59,6 @@ struct Model {
     categories: Vec<String>,
     /// Per variable (in `info.variables` order), what a Real value set is checked against.
     limits: Vec<Limits>,
-}
-
-/// A unit's model table (its description, GUID, value-reference index and limits), built at a shared
-/// library's first `fmi2Instantiate` and then shared, read-only, by all its instances: the table is
-/// a function of the unit type alone, and building it (the GUID hashes the whole description) cost
-/// more than the rest of instantiating a windshield.
-pub struct ModelTable(OnceLock<Result<Arc<Model>, String>>);
-
-impl ModelTable {
-    /// An empty table, built on first use.
-    pub const fn new() -> Self {
-        Self(OnceLock::new())
-    }
-
-    fn get<U: Unit>(&self) -> Result<Arc<Model>, String> {
-        self.0
-            .get_or_init(|| {
-                Model::new(U::model_info())
-                    .map(Arc::new)
-                    .map_err(|e| format!("invalid model description: {e}"))
-            })
-            .clone()
-    }
-}
-
-impl Default for ModelTable {
-    fn default() -> Self {
-        Self::new()
-    }
 }
 
 impl Model {
@@ -186,7 +156,7 @@ impl GlueState {
 #[repr(C)]
 struct Instance<U> {
     magic: u64,
-    model: Arc<Model>,
+    model: Model,
     log: Logger,
     /// Instance name and resource folder; the experiment fields live in `glue`.
     env: Environment,
@@ -407,34 +377,9 @@ pub fn fmi2_get_version() -> *const c_char {
     c"2.0".as_ptr()
 }
 
-/// `fmi2Instantiate`: a new instance of `U`, or NULL (with a logged reason); its model table built
-/// for this instance alone ([`fmi2_instantiate_shared`] shares one).
+/// `fmi2Instantiate`: a new instance of `U`, or NULL (with a logged reason).
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn fmi2_instantiate<U: Unit>(
-    instance_name: fmi2String,
-    fmu_type: fmi2Type,
-    fmu_guid: fmi2String,
-    fmu_resource_location: fmi2String,
-    functions: *const fmi2CallbackFunctions,
-    visible: fmi2Boolean,
-    logging_on: fmi2Boolean,
-) -> fmi2Component {
-    fmi2_instantiate_shared::<U>(
-        &ModelTable::new(),
-        instance_name,
-        fmu_type,
-        fmu_guid,
-        fmu_resource_location,
-        functions,
-        visible,
-        logging_on,
-    )
-}
-
-/// `fmi2Instantiate` with the model table `table` (built by the first instance that asks).
-#[allow(clippy::too_many_arguments)]
-pub unsafe fn fmi2_instantiate_shared<U: Unit>(
-    table: &ModelTable,
     instance_name: fmi2String,
     fmu_type: fmi2Type,
     fmu_guid: fmi2String,
@@ -459,7 +404,6 @@ pub unsafe fn fmi2_instantiate_shared<U: Unit>(
     let early = Logger::new(callbacks, name.clone(), &standard, logging_on != 0);
     let result = catch_unwind(AssertUnwindSafe(|| {
         instantiate::<U>(
-            table,
             name,
             fmu_type,
             fmu_guid,
@@ -478,7 +422,6 @@ pub unsafe fn fmi2_instantiate_shared<U: Unit>(
 }
 
 unsafe fn instantiate<U: Unit>(
-    table: &ModelTable,
     name: CString,
     fmu_type: fmi2Type,
     fmu_guid: fmi2String,
@@ -486,7 +429,7 @@ unsafe fn instantiate<U: Unit>(
     callbacks: fmi2CallbackFunctions,
     logging_on: bool,
 ) -> Result<fmi2Component, String> {
-    let model = table.get::<U>()?;
+    let model = Model::new(U::model_info()).map_err(|e| format!("invalid model description: {e}"))?;
     if fmu_type != fmi2CoSimulation {
         return Err(format!(
             "fmuType {fmu_type} is not fmi2CoSimulation ({fmi2CoSimulation}); this FMU supports co-simulation only"

@@ -57,9 +57,7 @@ macro_rules! export_fmu {
                 visible: fmi2Boolean,
                 logging_on: fmi2Boolean,
             ) -> fmi2Component {
-                static MODEL_TABLE: ModelTable = ModelTable::new();
-                fmi2_instantiate_shared::<$unit>(
-                    &MODEL_TABLE,
+                fmi2_instantiate::<$unit>(
                     instance_name,
                     fmu_type,
                     fmu_guid,
