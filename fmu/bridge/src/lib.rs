@@ -81,6 +81,9 @@ impl Bridge {
     /// (variables.rs); field = base/100.
     #[inline]
     fn array_real(&self, vr: ValueReference) -> Option<f64> {
+        if let Some((field, i)) = load_output_field(vr) {
+            return Some(self.load_output(i, field));
+        }
         let (field, k) = ((vr / 100) as usize, (vr % 100) as usize);
         let i = k.checked_sub(1)?;
         const MID: usize = (vr::MID / 100) as usize;
@@ -92,15 +95,12 @@ impl Bridge {
         }
         let inputs = &self.inputs;
         const X: usize = (vr::LOAD_X / 100) as usize;
-        const DY: usize = (vr::LOAD_DY / 100) as usize;
-        const AY: usize = (vr::LOAD_AY / 100) as usize;
         let input = |a: &[f64]| a.get(i).copied();
         match field {
             f if f == X => input(&inputs.x),
             f if f == X + 1 => input(&inputs.fy),
             f if f == X + 2 => input(&inputs.fz),
             f if f == X + 3 => input(&inputs.mx),
-            f if (DY..DY + 8).contains(&f) || (AY..AY + 3).contains(&f) => Some(self.load_output(i, field)),
             _ => None,
         }
     }
